@@ -30,7 +30,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}
 set(SPHTUBE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/sphtube/plugins)
 set(SPHTUBE_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/${SPHTUBE_PLUGIN_INSTALL_DIR})
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# The project's warnings, for its own targets: each links sphtube_warnings
+# PRIVATE, so nothing that consumes a target inherits them.
+add_library(sphtube_warnings INTERFACE)
+target_compile_options(sphtube_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
 
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(spdlog REQUIRED)

@@ -13,7 +13,7 @@ add_executable(sphtube
 )
 # Boost.Program_options parses the command line, here only: the library reads
 # scene files with its own INI reader (lib/include/sphtube/ini.hpp).
-target_link_libraries(sphtube PRIVATE sphtube_core Boost::program_options)
+target_link_libraries(sphtube PRIVATE sphtube_core sphtube_warnings Boost::program_options spdlog::spdlog)
 # `sphtube help` finds the pages by this path from the binary's directory:
 # the same in the build tree (man/CMakeLists.txt mirrors the layout) and
 # when installed.

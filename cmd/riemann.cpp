@@ -74,7 +74,7 @@ int cmd_riemann(const Context&, const Args& args) {
     out = "x,rho,v,p,u\n";
     for (long k = 0; k < points; ++k) {
       // Equally spaced, both ends included exactly.
-      const double x = k + 1 == points ? xmax : xmin + (xmax - xmin) * static_cast<double>(k) / (points - 1);
+      const double x = k + 1 == points ? xmax : xmin + (xmax - xmin) * static_cast<double>(k) / static_cast<double>(points - 1);
       const riemann::State st = solver.sample(x, x0, t);
       out += format_double(x) + "," + format_double(st.rho) + "," + format_double(st.v) + "," + format_double(st.p) +
              "," + format_double(riemann::specific_internal_energy(st, gamma)) + "\n";

@@ -100,7 +100,10 @@ target_include_directories(sphtube_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
 # OpenMP (GCC's libgomp) for `run --threads`: one run's particle loops.
 find_package(OpenMP REQUIRED)
-target_link_libraries(sphtube_core PUBLIC sphtube_text spdlog::spdlog Threads::Threads OpenMP::OpenMP_CXX)
+# No public header needs spdlog or OpenMP: the commands and tests that log
+# link spdlog themselves.
+target_link_libraries(sphtube_core PUBLIC sphtube_text)
+target_link_libraries(sphtube_core PRIVATE sphtube_warnings spdlog::spdlog Threads::Threads OpenMP::OpenMP_CXX)
 set_target_properties(sphtube_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(sphtube_core PRIVATE ${CMAKE_DL_LIBS})
 # The plugin directory relative to the binary's, the same in the build tree

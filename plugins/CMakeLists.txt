@@ -7,7 +7,7 @@ function(sphtube_add_format_plugin format)
   set(target sphtube_plugin_${format})
   add_library(${target} MODULE ${ARGN})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
-  target_link_libraries(${target} PRIVATE sphtube_text)
+  target_link_libraries(${target} PRIVATE sphtube_text sphtube_warnings)
   target_compile_definitions(${target} PRIVATE SPHTUBE_PLUGIN_VERSION="${PROJECT_VERSION}")
   # -fno-gnu-unique: the C++ library's function-local statics would
   # otherwise be exported as unique globals, which no version script hides.

@@ -19,7 +19,7 @@ add_executable(sphtube_tests
   cli/test_formats.cpp
   cli/test_plot_data.cpp
 )
-target_link_libraries(sphtube_tests PRIVATE sphtube_core Catch2::Catch2)
+target_link_libraries(sphtube_tests PRIVATE sphtube_core sphtube_warnings Catch2::Catch2 spdlog::spdlog)
 target_compile_definitions(sphtube_tests PRIVATE
   SPHTUBE_BINARY="$<TARGET_FILE:sphtube>"
   SPHTUBE_VERSION="${PROJECT_VERSION}"

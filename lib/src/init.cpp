@@ -56,10 +56,11 @@ ParticleState place_smoothed(const SceneParams& scene, double factor) {
   const PrimitiveState& right = scene.right;
   const double length = scene.xmax - scene.xmin;
   const auto n = static_cast<std::size_t>(scene.n);
+  const auto count = static_cast<double>(scene.n);
   const bool equal_mass = scene.placement == Placement::kEqualMass;
   // The mean of the two sides' spacings of the sharp jump sets the width.
-  const double m_sharp = (left.rho * (scene.x0 - scene.xmin) + right.rho * (scene.xmax - scene.x0)) / scene.n;
-  const double mean_dx = equal_mass ? 0.5 * (m_sharp / left.rho + m_sharp / right.rho) : length / scene.n;
+  const double m_sharp = (left.rho * (scene.x0 - scene.xmin) + right.rho * (scene.xmax - scene.x0)) / count;
+  const double mean_dx = equal_mass ? 0.5 * (m_sharp / left.rho + m_sharp / right.rho) : length / count;
   const double width = scene.jump_width * mean_dx;
   auto fermi = [&](double x) { return 1.0 / (1.0 + std::exp((x - scene.x0) / width)); };
   auto blend = [&](double a_left, double a_right, double x) { return a_right + (a_left - a_right) * fermi(x); };
@@ -69,8 +70,8 @@ ParticleState place_smoothed(const SceneParams& scene, double factor) {
   auto cumulative_mass = [&](double x) {
     return right.rho * (x - scene.xmin) + (left.rho - right.rho) * (fermi_integral(x) - fermi_integral(scene.xmin));
   };
-  const double m = cumulative_mass(scene.xmax) / scene.n;  // equal mass
-  const double dx = length / scene.n;                        // equal spacing
+  const double m = cumulative_mass(scene.xmax) / count;  // equal mass
+  const double dx = length / count;                          // equal spacing
   ParticleState s;
   s.resize(n);
   for (std::size_t k = 0; k < n; ++k) {

@@ -57,12 +57,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Gas-dependent constants, computed once per solver (nothing is global).
 struct GammaConstants {
-  explicit GammaConstants(double gamma)
-      : gamma(gamma),
-        gm1(gamma - 1.0),
-        gp1(gamma + 1.0),
-        z((gamma - 1.0) / (2.0 * gamma)),
-        shock_b_factor((gamma - 1.0) / (gamma + 1.0)) {}
+  explicit GammaConstants(double g)
+      : gamma(g), gm1(g - 1.0), gp1(g + 1.0), z((g - 1.0) / (2.0 * g)), shock_b_factor((g - 1.0) / (g + 1.0)) {}
   double gamma;
   double gm1;             // gamma - 1
   double gp1;             // gamma + 1

@@ -321,7 +321,7 @@ TEST_CASE("a smoothed jump follows its profile and keeps the intended density aw
       }
       const double m_left = p.left.rho * 0.5 - (p.left.rho - p.right.rho) * width * std::log(2.0);
       const double m_all = m_left + p.right.rho * 0.5 + (p.left.rho - p.right.rho) * width * std::log(2.0);
-      CHECK(std::abs(mass_left / mass - m_left / m_all) < 1.0 / a.size());
+      CHECK(std::abs(mass_left / mass - m_left / m_all) < 1.0 / static_cast<double>(a.size()));
     }
   }
   CHECK_THROWS_AS(Scene::load("vacuum", {"particles.jump_width=1"}), ConfigError);
