@@ -53,7 +53,7 @@ D2|velocity_divergence.hpp|s/sum_i\.sum = pr\.f\.m/sum_i.sum = 2.0 * pr.f.m/|div
 D3|velocity_divergence.hpp|s/ctx\.s\.h\[i\] \* div_v\[i\]/2.0 * ctx.s.h[i] * div_v[i]/|dh/dt x 2
 D4|velocity_divergence.hpp|s/sum_j\.sum = pr\.f\.m/sum_j.sum = 2.0 * pr.f.m/|div v, j's share x 2
 MM1|morris_monaghan_switch.hpp|s/kDecay = 0\.1;/kDecay = 0.2;/|Morris-Monaghan kDecay x 2
-MM2|morris_monaghan_switch.hpp|s/std::max(-div_v\[i\], 0\.0)/std::max(div_v[i], 0.0)/|Morris-Monaghan source sign
+MM2|morris_monaghan_switch.hpp|s/std::max(-out\.div_v\[i\], 0\.0)/std::max(out.div_v[i], 0.0)/|Morris-Monaghan source sign
 MM3|morris_monaghan_switch.hpp|s/source \* alpha_max))/2.0 * source * alpha_max))/|relax: S alpha_max x 2
 MM4|morris_monaghan_switch.hpp|s/(inv_tau + source))/(inv_tau + 2.0 * source))/|relax: S in the denominator x 2
 MM5|morris_monaghan_switch.hpp|s/(inv_tau \* alpha_min/(2.0 * inv_tau * alpha_min/|relax: alpha_min / tau x 2
@@ -64,6 +64,8 @@ CD4|cullen_dehnen_switch.hpp|s/alpha_max \* h2a \//2.0 * alpha_max * h2a \//|alp
 CD5|cullen_dehnen_switch.hpp|s/0\.5 \* (f\.cs/1.0 * (f.cs/|Cullen-Dehnen v_sig cbar x 2
 CD6|cullen_dehnen_switch.hpp|s/std::max(-ddiv_dt, 0\.0)/std::max(ddiv_dt, 0.0)/|shock indicator sign
 CD7|cullen_dehnen_switch.hpp|s/(v_sig \* v_sig + h2a)/(v_sig * v_sig + 2.0 * h2a)/|alpha_loc denominator H^2 A x 2
+R1|alpha_switch.hpp|s/\/ dt : 0\.0;/\/ (2.0 * dt) : 0.0;/|d(div v)/dt x 2
+R2|alpha_switch.hpp|s/(out\.div_v\[i\] - div_v_previous_\[i\])/(div_v_previous_[i] - out.div_v[i])/|d(div v)/dt sign
 T1|courant_condition.hpp|s/: courant \* acc\.h_over_v_sig/: 2.0 * courant * acc.h_over_v_sig/|Courant factor x 2 (signal)
 T2|courant_condition.hpp|s/? courant \* acc\.h_min/? 2.0 * courant * acc.h_min/|Courant factor x 2 (sound)
 T3|courant_condition.hpp|s/- beta \* std::min/- 2.0 * beta * std::min/|Courant v_sig beta x 2

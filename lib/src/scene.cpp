@@ -105,6 +105,8 @@ void check_scheme(const SceneParams& p, const Sources& s) {
                                      std::to_string(kMinMoving) + ")");
   if (p.jump_width > 0.0 && (!is_riemann_problem(p) || is_vacuum(p.left) || is_vacuum(p.right)))
     throw s.error("particles.jump_width", "a smoothed jump needs two gas states (no vacuum, no domain.x1, no perturb)");
+  if (p.viscosity_switch != ViscositySwitch::kNone && p.viscosity == ViscosityForm::kNone)
+    throw s.error("viscosity.switch", "sets the alpha of a viscosity, and viscosity.form is none");
   if (p.viscosity_switch != ViscositySwitch::kNone && (p.alpha_min < 0.0 || p.alpha_min > p.alpha))
     throw s.error("viscosity.alpha_min", "must be between 0 and viscosity.alpha");
 }

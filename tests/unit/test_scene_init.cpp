@@ -120,6 +120,9 @@ TEST_CASE("each enum has one name table, read and written alike", "[unit][scene]
   CHECK(open.params().courant_speed == CourantSpeed::kSound);
   CHECK_THROWS_WITH(Scene::load("sod", {"sph.h=bogus"}),
                     Catch::Contains("--set sph.h: sph.h: 'bogus' is not one of adaptive, fixed"));
+  // a switch sets the alpha of a viscosity: without one it would change nothing
+  CHECK_THROWS_WITH(Scene::load("sound-wave", {"viscosity.switch=morris-monaghan"}),
+                    Catch::Contains("viscosity.switch: sets the alpha of a viscosity, and viscosity.form is none"));
 }
 
 TEST_CASE("scene: --set overrides win over the scene file", "[unit][scene]") {

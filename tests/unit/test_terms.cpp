@@ -403,15 +403,13 @@ TEST_CASE("velocity divergence: div v = a for v = a x on a lattice, and dh/dt = 
 
 namespace {
 
-// Runs a switch's end_step with the given div v per particle.
-template <class Switch>
-void switch_step(Switch& sw, double dt, ParticleState& s, const Fluid& f, const std::vector<double>& div_v) {
+// Runs a switch's end_step with the given div v (and v_sig) per particle.
+void switch_step(AlphaSwitch& sw, double dt, ParticleState& s, const Fluid& f, const std::vector<double>& div_v,
+                 const std::vector<double>& v_sig = {}) {
   Rates rates;
   rates.resize(s.size());
-  std::tuple<VelocityDivergence> terms;
-  std::get<0>(terms).div_v = div_v;
   TermContext ctx{s, rates, f, 0, s.size()};
-  sw.end_step(dt, ctx, terms);
+  sw.end_step(dt, ctx, PassOutputs{div_v, v_sig});
 }
 
 // Morris & Monaghan (1997) JCP 136, 41: tau = h / (l cs) with l = 0.1.
@@ -437,9 +435,7 @@ TEST_CASE("Morris-Monaghan switch: the implicit update, its fixed point and the 
   // Two particles with cs / h = 2 and 4 (their positions play no part).
   const std::vector<Particle> ps = {{0.0, 0.0, 1.0, 0.5, 1.0, 1.0, 1.0, 1.0}, {1.0, 0.0, 1.0, 0.25, 1.0, 1.0, 1.0, 1.0}};
   const Fluid f = make_fluid(ps);
-  MorrisMonaghanSwitch mm;
-  mm.alpha_max = kAlphaMax;
-  mm.alpha_min = kAlphaMin;
+  MorrisMonaghanSwitch mm(kAlphaMax, kAlphaMin);
   SECTION("away from compression alpha decays to alpha_min at the rate l cs / h") {
     ParticleState s = make_state(f);
     s.alpha = {0.8, 0.5};
@@ -508,16 +504,12 @@ TEST_CASE("Cullen-Dehnen switch: the jump to alpha_loc, the decay time and the i
     const Fluid f = make_fluid(ps);
     ParticleState s = make_state(f);
     s.alpha = {0.15, 0.8};
-    CullenDehnenSwitch cd;
-    cd.alpha_max = kAlphaMax;
-    cd.alpha_min = kAlphaMin;
-    cd.support = KernelM4::kSupport;
-    cd.v_sig = {1.5, 2.5};
-    cd.div_v_previous = {-1.0, 0.5};
+    CullenDehnenSwitch cd(kAlphaMax, kAlphaMin, KernelM4::kSupport);
+    cd.div_v_previous() = {-1.0, 0.5};
     const std::vector<double> div_v = {-3.0, 0.2};
     const std::vector<double> alpha0 = s.alpha;
     const double dt = 0.1;
-    switch_step(cd, dt, s, f, div_v);
+    switch_step(cd, dt, s, f, div_v, {1.5, 2.5});
     // particle 0 compresses faster: A = 20, alpha rises to alpha_loc
     const double big_h0 = KernelM4::kSupport * ps[0].h;
     const double a0 = -(div_v[0] - (-1.0)) / dt;
@@ -526,13 +518,13 @@ TEST_CASE("Cullen-Dehnen switch: the jump to alpha_loc, the decay time and the i
     const double big_h1 = KernelM4::kSupport * ps[1].h;
     const double tau1 = big_h1 / (2.0 * kCullenDehnenL * 2.5);
     CHECK(s.alpha[1] == Approx(kAlphaMin + (alpha0[1] - kAlphaMin) * std::exp(-dt / tau1)).epsilon(kRoundOff));
-    CHECK(cd.div_v_previous == div_v);
+    CHECK(cd.div_v_previous() == div_v);
   }
   SECTION("the signal velocity over the support: cbar_ij - min(w_ij, 0)") {
     const std::vector<Particle> ps = {left_particle(0.3), right_particle(-0.2)};
     const Fluid f = make_fluid(ps);
-    CullenDehnenSwitch cd;
-    CullenDehnenSwitch::Sum sum_i, sum_j;
+    CullenDehnenSignal cd;
+    CullenDehnenSignal::Sum sum_i, sum_j;
     PairForce unused;
     cd.pair(make_pair<KernelM4>(f, 0, 1), {}, {}, unused, sum_i, sum_j);
     const double w = (ps[0].v - ps[1].v) * (ps[0].x - ps[1].x) / std::abs(ps[0].x - ps[1].x);

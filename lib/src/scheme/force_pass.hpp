@@ -48,9 +48,9 @@ class ForcePass {
   virtual double run(TermContext& ctx) = 0;
   // dv/dt of extended particle k, for the reaction of walls and frozen ends.
   virtual double dv_dt(std::size_t k) const = 0;
-  virtual void start_run(TermContext& ctx) = 0;
-  virtual void end_step(double dt, TermContext& ctx) = 0;
   virtual void for_each_array(const std::function<void(std::vector<double>&)>& fn) = 0;
+  // What the last pass left for the viscosity switches.
+  virtual PassOutputs outputs() const = 0;
 };
 
 // One per-particle column of a term's type; an empty type takes no memory.
@@ -101,14 +101,13 @@ class ForcePassOf final : public ForcePass {
 
   double dv_dt(std::size_t k) const override { return rates_[k].dv_dt; }
 
-  void start_run(TermContext& ctx) override {
-    std::apply([&](auto&... term) { (term.start_run(ctx, terms_), ...); }, terms_);
-  }
-  void end_step(double dt, TermContext& ctx) override {
-    std::apply([&](auto&... term) { (term.end_step(dt, ctx, terms_), ...); }, terms_);
-  }
   void for_each_array(const std::function<void(std::vector<double>&)>& fn) override {
     std::apply([&](auto&... term) { (term.for_each_array(fn), ...); }, terms_);
+  }
+  PassOutputs outputs() const override {
+    PassOutputs out;
+    std::apply([&](const auto&... term) { (term.outputs(out), ...); }, terms_);
+    return out;
   }
 
  private:

@@ -11,6 +11,7 @@
 #include "scheme/sph_scheme.hpp"
 #include "sphtube/scene.hpp"
 #include "sphtube/simulation.hpp"
+#include "sphtube/terms/alpha_switch.hpp"
 #include "sphtube/terms/courant_condition.hpp"
 #include "sphtube/terms/cullen_dehnen_switch.hpp"
 #include "sphtube/terms/fixed_h_force.hpp"
@@ -24,55 +25,73 @@
 
 namespace sphtube {
 
+// A scheme's force pass and its viscosity switch (none without one).
+struct SchemeParts {
+  std::unique_ptr<ForcePass> pass;
+  std::unique_ptr<AlphaSwitch> alpha_switch;
+};
+
 // Each stage adds the scene's choice to the list and hands it on; the last
 // makes the pass. Terms act on a pair in list order: the force form sets
-// the pair force, the others add to it.
+// the pair force, the others add to it. A viscosity switch is one line in
+// with_switch: the switch, and the pass terms it reads.
 template <class Kernel>
 struct SchemeTable {
   const SceneParams& p;
   Threads threads;
 
   template <class... Terms>
-  std::unique_ptr<ForcePass> pass(Terms... terms) const {
+  SchemeParts pass(std::unique_ptr<AlphaSwitch> alpha_switch, Terms... terms) const {
     const CourantCondition courant{{}, p.courant, p.beta, p.courant_speed == CourantSpeed::kSound};
     const ForceCondition force{{}, p.force};
-    return std::make_unique<ForcePassOf<Kernel, Terms..., CourantCondition, ForceCondition>>(threads, terms...,
-                                                                                           courant, force);
+    return {std::make_unique<ForcePassOf<Kernel, Terms..., CourantCondition, ForceCondition>>(threads, terms..., courant,
+                                                                                             force),
+            std::move(alpha_switch)};
   }
-  template <class... Terms>
-  std::unique_ptr<ForcePass> with_switch(Terms... terms) const {
+  // kViscous: the list has a viscosity, whose alpha a switch may set.
+  template <bool kViscous, class... Terms>
+  SchemeParts with_switch(Terms... terms) const {
     const bool adaptive = p.smoothing == SmoothingRule::kAdaptive;
     const VelocityDivergence div_v{{}, adaptive, {}};
-    switch (p.viscosity_switch) {
-      case ViscositySwitch::kNone:
-        return adaptive ? pass(terms..., div_v) : pass(terms...);
-      case ViscositySwitch::kMorrisMonaghan:
-        return pass(terms..., div_v, MorrisMonaghanSwitch{{}, p.alpha, p.alpha_min});
-      case ViscositySwitch::kCullenDehnen:
-        return pass(terms..., div_v, CullenDehnenSwitch{{}, p.alpha, p.alpha_min, Kernel::kSupport, {}, {}});
+    const double a_max = p.alpha, a_min = p.alpha_min;
+    if (p.viscosity_switch == ViscositySwitch::kNone || !kViscous) {
+      if (p.viscosity_switch != ViscositySwitch::kNone) throw ConfigError("a viscosity switch needs a viscosity");
+      return adaptive ? pass(nullptr, terms..., div_v) : pass(nullptr, terms...);
+    }
+    if constexpr (kViscous) {
+      switch (p.viscosity_switch) {
+        case ViscositySwitch::kNone:
+          break;
+        case ViscositySwitch::kMorrisMonaghan:
+          return pass(std::make_unique<MorrisMonaghanSwitch>(a_max, a_min), terms..., div_v);
+        case ViscositySwitch::kCullenDehnen:
+          return pass(std::make_unique<CullenDehnenSwitch>(a_max, a_min, Kernel::kSupport), terms..., div_v,
+                      CullenDehnenSignal{});
+      }
     }
     throw ConfigError("unknown viscosity switch");
   }
-  template <class... Terms>
-  std::unique_ptr<ForcePass> with_conductivity(Terms... terms) const {
-    if (p.conductivity == ConductivityForm::kPrice08) return with_switch(terms..., Price08Conductivity{{}, p.alpha_u});
-    return with_switch(terms...);
+  template <bool kViscous, class... Terms>
+  SchemeParts with_conductivity(Terms... terms) const {
+    if (p.conductivity == ConductivityForm::kPrice08)
+      return with_switch<kViscous>(terms..., Price08Conductivity{{}, p.alpha_u});
+    return with_switch<kViscous>(terms...);
   }
   template <class Force, class Alpha>
-  std::unique_ptr<ForcePass> with_viscosity(Force force, Alpha alpha) const {
+  SchemeParts with_viscosity(Force force, Alpha alpha) const {
     switch (p.viscosity) {
       case ViscosityForm::kNone:
-        return with_conductivity(force);
+        return with_conductivity<false>(force);
       case ViscosityForm::kWorksheet:
-        return with_conductivity(force, WorksheetViscosity<Alpha>{{}, alpha, p.beta, p.epsilon});
+        return with_conductivity<true>(force, WorksheetViscosity<Alpha>{{}, alpha, p.beta, p.epsilon});
       case ViscosityForm::kMonaghan97:
-        return with_conductivity(force, Monaghan97Viscosity<Alpha>{{}, alpha, p.beta});
+        return with_conductivity<true>(force, Monaghan97Viscosity<Alpha>{{}, alpha, p.beta});
     }
     throw ConfigError("unknown viscosity form");
   }
   // A switch gives each particle its alpha; without one every pair has the scene's.
   template <class Force>
-  std::unique_ptr<ForcePass> with_alpha(Force force) const {
+  SchemeParts with_alpha(Force force) const {
     if (p.viscosity_switch == ViscositySwitch::kNone) return with_viscosity(force, ConstantAlpha{p.alpha});
     return with_viscosity(force, ParticleAlpha{});
   }
@@ -85,11 +104,14 @@ std::unique_ptr<Simulation> make_sph_scheme(const SceneParams& p, ParticleState 
   const SchemeTable<Kernel> table{p, Threads(threads)};
   if (p.smoothing == SmoothingRule::kAdaptive) {
     const AdaptiveSmoothing<Kernel> smoothing{p.eta, std::sqrt(p.h_tolerance)};
+    SchemeParts parts = table.with_alpha(GradHForce{});
     return std::make_unique<SphScheme<Kernel, AdaptiveSmoothing<Kernel>>>(
-        p, std::move(state), time, step, smoothing, table.with_alpha(GradHForce{}), threads);
+        p, std::move(state), time, step, smoothing, std::move(parts.pass), std::move(parts.alpha_switch), threads);
   }
-  return std::make_unique<SphScheme<Kernel, FixedSmoothing<Kernel>>>(
-      p, std::move(state), time, step, FixedSmoothing<Kernel>{}, table.with_alpha(FixedHForce{}), threads);
+  SchemeParts parts = table.with_alpha(FixedHForce{});
+  return std::make_unique<SphScheme<Kernel, FixedSmoothing<Kernel>>>(p, std::move(state), time, step,
+                                                                     FixedSmoothing<Kernel>{}, std::move(parts.pass),
+                                                                     std::move(parts.alpha_switch), threads);
 }
 
 }  // namespace sphtube

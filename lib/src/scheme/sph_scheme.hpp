@@ -20,6 +20,7 @@
 #include "sphtube/error.hpp"
 #include "sphtube/numbers.hpp"
 #include "sphtube/simulation.hpp"
+#include "sphtube/terms/alpha_switch.hpp"
 #include "sphtube/terms/summation_density.hpp"
 
 namespace sphtube {
@@ -37,7 +38,7 @@ template <class Kernel, class Smoothing>
 class SphScheme final : public Simulation {
  public:
   SphScheme(const SceneParams& scene, ParticleState state, double time, long step, Smoothing smoothing,
-            std::unique_ptr<ForcePass> pass, int threads)
+            std::unique_ptr<ForcePass> pass, std::unique_ptr<AlphaSwitch> alpha_switch, int threads)
       : scene_(scene),
         eos_{scene.gamma},
         smoothing_(smoothing),
@@ -45,6 +46,7 @@ class SphScheme final : public Simulation {
         left_(left_end(scene)),
         right_(right_end(scene)),
         pass_(std::move(pass)),
+        switch_(std::move(alpha_switch)),
         s_(std::move(state)),
         time_(time),
         step_(step) {
@@ -60,12 +62,12 @@ class SphScheme final : public Simulation {
       if (!(s_.x[i] >= s_.x[i - 1])) throw InputError("snapshot", i + 1, "particles are not sorted by x");
     rates_.resize(n);
     pass_->init(s_);
+    if (switch_) switch_->init(s_);
   }
 
   void prepare() override {
     compute_forces();
-    TermContext ctx = context();
-    pass_->start_run(ctx);
+    if (switch_) switch_->start_run(context(), pass_->outputs());
     threads_.parallel_for(0, s_.size(), [&](std::size_t i) { finish_thermodynamics(i); });
   }
 
@@ -88,8 +90,10 @@ class SphScheme final : public Simulation {
     wrap_and_sort();
     predict_dt_ = dt;
     compute_forces();
-    TermContext ctx = context();
-    pass_->end_step(dt, ctx);
+    if (switch_) {
+      TermContext ctx = context();
+      switch_->end_step(dt, ctx, pass_->outputs());
+    }
     // The second kick, p and cs of the final u, and the step's validation
     // in one pass.
     const std::size_t bad = threads_.parallel_reduce(
@@ -180,6 +184,7 @@ class SphScheme final : public Simulation {
   const BoundaryEnd& left_;
   const BoundaryEnd& right_;
   std::unique_ptr<ForcePass> pass_;
+  std::unique_ptr<AlphaSwitch> switch_;  // none without a viscosity switch
   ParticleState s_;
   Rates rates_;
   Fluid fluid_;

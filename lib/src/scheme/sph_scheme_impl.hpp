@@ -47,6 +47,7 @@ void SphScheme<Kernel, Smoothing>::permute(const std::vector<std::size_t>& order
                       &rates_.dv_dt, &rates_.du_dt, &rates_.dh_dt})
     sort_field(*field);
   pass_->for_each_array(sort_field);
+  if (switch_) switch_->for_each_array(sort_field);
 }
 
 // The fluid for the current positions: ghosts within `width` of each wall or

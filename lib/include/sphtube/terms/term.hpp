@@ -16,8 +16,8 @@
 //   limit(f, k, i, sum, ctx, acc), dt(acc)
 //                              its time-step condition, folded over the
 //                              moving particles
-//   start_run(ctx, terms)      after the first force pass
-//   end_step(dt, ctx, terms)   after each step's force pass (the switches)
+//   outputs(out)               what it leaves per real particle for the
+//                              viscosity switches (alpha_switch.hpp)
 // A term without one of them inherits TermBase's empty one. Sum::merge adds
 // one share to a sum (or takes the max); the loop merges in a fixed order,
 // so a run does not depend on timing.
@@ -93,6 +93,14 @@ struct TermContext {
   std::size_t first, last;  // the moving particles [first, last)
 };
 
+// What the force pass leaves per real particle for the viscosity switches,
+// which run once per step outside the pass (alpha_switch.hpp). A span is
+// empty when no term of the pass gives it.
+struct PassOutputs {
+  std::span<const double> div_v;  // velocity_divergence.hpp
+  std::span<const double> v_sig;  // the Cullen-Dehnen signal velocity
+};
+
 struct TermBase {
   struct Input {};
   struct Sum {
@@ -108,10 +116,7 @@ struct TermBase {
   void end(const Fluid&, std::size_t, std::size_t, const auto&, TermContext&) noexcept {}
   void limit(const Fluid&, std::size_t, std::size_t, const auto&, const TermContext&, auto&) const noexcept {}
   double dt(const auto&) const noexcept { return std::numeric_limits<double>::infinity(); }
-  template <class Terms>
-  void start_run(TermContext&, const Terms&) {}
-  template <class Terms>
-  void end_step(double, TermContext&, const Terms&) {}
+  void outputs(PassOutputs&) const noexcept {}
   // Per-particle arrays the term keeps (for the sort that restores x order).
   template <class Fn>
   void for_each_array(Fn&&) {}

@@ -27,6 +27,7 @@ struct VelocityDivergence : TermBase {
     div_v[i] = -sum.sum / (f.omega[k] * f.rho[k]);
     if (h_rate) ctx.rates.dh_dt[i] = ctx.s.h[i] * div_v[i];
   }
+  void outputs(PassOutputs& out) const noexcept { out.div_v = div_v; }
   template <class Fn>
   void for_each_array(Fn&& fn) {
     fn(div_v);
