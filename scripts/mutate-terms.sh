@@ -4,7 +4,7 @@
 # one coefficient or a flipped sign in one contribution. The script applies
 # it to a copy of lib/include (the tree and its build are never touched),
 # compiles the unit tests against the copy, runs each test case, and prints
-# the mutant with the test cases that failed, or SURVIVED. All 57 take
+# the mutant with the test cases that failed, or SURVIVED. All 64 take
 # about 5 minutes (one compile each); exit status 1 if any survives.
 #   scripts/mutate-terms.sh [ID ...]   (default: every mutant)
 # The library's regression scenes are not rerun here: a mutant there needs
@@ -64,6 +64,13 @@ CD4|cullen_dehnen_switch.hpp|s/alpha_max \* h2a \//2.0 * alpha_max * h2a \//|alp
 CD5|cullen_dehnen_switch.hpp|s/0\.5 \* (f\.cs/1.0 * (f.cs/|Cullen-Dehnen v_sig cbar x 2
 CD6|cullen_dehnen_switch.hpp|s/std::max(-ddiv_dt, 0\.0)/std::max(ddiv_dt, 0.0)/|shock indicator sign
 CD7|cullen_dehnen_switch.hpp|s/(v_sig \* v_sig + h2a)/(v_sig * v_sig + 2.0 * h2a)/|alpha_loc denominator H^2 A x 2
+P1|price18_switch.hpp|s/kDecay = 0\.1;/kDecay = 0.2;/|Price18 decay constant l x 2
+P2|price18_switch.hpp|s/kSource = 10\.0;/kSource = 20.0;/|Price18 the 10 of alpha_loc x 2
+P3|price18_switch.hpp|s/std::max(-div_v_rate(out, i, dt), 0\.0)/std::max(div_v_rate(out, i, dt), 0.0)/|Price18 indicator sign
+P4|price18_switch.hpp|s/std::max(alpha_min, source \/ cs2)/std::max(alpha_min, source \/ (2.0 * cs2))/|Price18 alpha_loc cs^2 x 2
+P5|price18_switch.hpp|s/(alpha + dt \* target \* inv_tau)/(alpha + 2.0 * dt * target * inv_tau)/|Price18 decay towards alpha_loc x 2
+P6|price18_switch.hpp|s/kSource \* h \* h \*/kSource * h */|Price18 h^2 -> h
+P7|price18_switch.hpp|s/if (alpha < target) return target;/if (alpha > target) return target;/|Price18 jump from below -> from above
 R1|alpha_switch.hpp|s/\/ dt : 0\.0;/\/ (2.0 * dt) : 0.0;/|d(div v)/dt x 2
 R2|alpha_switch.hpp|s/(out\.div_v\[i\] - div_v_previous_\[i\])/(div_v_previous_[i] - out.div_v[i])/|d(div v)/dt sign
 T1|courant_condition.hpp|s/: courant \* acc\.h_over_v_sig/: 2.0 * courant * acc.h_over_v_sig/|Courant factor x 2 (signal)

@@ -231,8 +231,9 @@ void add_dissipation_rows(std::vector<Row>& rows) {
   rows.push_back({{"viscosity.epsilon", "0.1", "worksheet form: phi = h v.x / (x^2 + (epsilon h)^2)"},
                   real(SPHTUBE_FIELD(epsilon), kPositive)});
   rows.push_back({{"viscosity.switch", "none",
-                   "none, morris-monaghan (Morris & Monaghan 1997) or cullen-dehnen (Cullen & "
-                   "Dehnen 2010): a per-particle alpha between alpha_min and viscosity.alpha"},
+                   "none, morris-monaghan (Morris & Monaghan 1997), cullen-dehnen (Cullen & "
+                   "Dehnen 2010) or price18 (Price et al. 2018): a per-particle alpha between alpha_min "
+                   "and viscosity.alpha"},
                   choice(SPHTUBE_FIELD(viscosity_switch))});
   rows.push_back({{"viscosity.alpha_min", "0.1", "with a switch: the floor alpha decays to away from shocks"},
                   real(SPHTUBE_FIELD(alpha_min))});

@@ -47,7 +47,7 @@ TEST_CASE("periodic tube conserves mass exactly and momentum to round-off", "[co
 
 TEST_CASE("switches and conductivity keep momentum and energy conserved", "[conservation]") {
   for (const char* extra : {"viscosity.switch=morris-monaghan", "viscosity.switch=cullen-dehnen",
-                            "conductivity.form=price08"}) {
+                            "viscosity.switch=price18", "conductivity.form=price08"}) {
     auto overrides = kPeriodic;
     overrides.push_back(extra);
     const auto r = run_scene("sod", overrides);
@@ -60,7 +60,7 @@ TEST_CASE("switches and conductivity keep momentum and energy conserved", "[cons
 }
 
 TEST_CASE("viscosity switches raise alpha at the shock and let it decay elsewhere", "[conservation]") {
-  for (const char* which : {"morris-monaghan", "cullen-dehnen"}) {
+  for (const char* which : {"morris-monaghan", "cullen-dehnen", "price18"}) {
     const auto r = run_scene("sod", {std::string("viscosity.switch=") + which});
     const auto& s = r.snapshot.particles;
     REQUIRE(s.alpha.size() == s.size());
@@ -75,8 +75,9 @@ TEST_CASE("viscosity switches raise alpha at the shock and let it decay elsewher
       if (s.x[i] > 0.05 && s.x[i] < 0.2) far = std::max(far, s.alpha[i]);  // gas the waves never reached
     }
     INFO(which << ": alpha at the shock " << at_shock << ", ahead of the rarefaction " << far);
-    // Measured: 0.55 (Morris-Monaghan) and 0.48 (Cullen-Dehnen) at the shock;
-    // undisturbed gas stays at alpha_min = 0.1.
+    // Measured at the shock: 0.54 (Morris-Monaghan), 0.45 (Cullen-Dehnen),
+    // 1 (Price et al. 2018, alpha_loc capped at alpha_max); undisturbed gas
+    // stays at alpha_min = 0.1.
     CHECK(at_shock > 0.4);
     CHECK(far < 0.11);
   }

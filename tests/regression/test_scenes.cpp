@@ -69,6 +69,7 @@ const std::vector<ExactCase> kExactCases = {
     // sod with one optional term each (lib/scenes/sod-*.ini); sod itself 2.94e-3, 1.98
     {"sod-morris-monaghan", 450, 3.5129e-3, 1.91}, // v 5.70e-3, p 4.38e-3, u 7.99e-3; n/2 6.70e-3
     {"sod-cullen-dehnen", 450, 3.4492e-3, 1.87},   // v 5.64e-3, p 4.29e-3, u 7.97e-3; n/2 6.47e-3
+    {"sod-price18", 450, 3.5987e-3, 1.87},         // v 6.26e-3, p 4.51e-3, u 8.33e-3; n/2 6.74e-3
     {"sod-conductivity", 450, 3.3644e-3, 1.89},    // v 5.68e-3, p 3.34e-3, u 1.07e-2; n/2 6.35e-3
 };
 constexpr double kBoundSlack = 1.05;
@@ -112,6 +113,7 @@ TEST_CASE("the optional terms' scenes keep their measured error, from above and 
   const Pinned cases[] = {
       {"sod-morris-monaghan", 3.5129e-3, 5.6952e-3, 7.9947e-3},
       {"sod-cullen-dehnen", 3.4492e-3, 5.6397e-3, 7.9746e-3},
+      {"sod-price18", 3.5987e-3, 6.2635e-3, 8.3328e-3},
       {"sod-conductivity", 3.3644e-3, 5.6782e-3, 1.0712e-2},
   };
   for (const Pinned& c : cases) {
@@ -158,7 +160,7 @@ TEST_CASE("asymmetric tubes mirrored give the mirrored answer", "[regression][sc
   // at 1e-3 or more. (x0 is mirrored through to_string's 6 digits, exact for
   // the x0 = 0.5 of all these scenes.)
   for (const char* name : {"lax", "toro-5", "peak", "vacuum", "stationary-contact", "toro-3", "sod-morris-monaghan",
-                           "sod-cullen-dehnen", "sod-conductivity"}) {
+                           "sod-cullen-dehnen", "sod-price18", "sod-conductivity"}) {
     SECTION(name) {
       constexpr long kN = 200;
       const auto r = run_scene(name, {n_set(kN)});

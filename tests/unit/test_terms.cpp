@@ -16,6 +16,7 @@
 #include "sphtube/terms/monaghan97_viscosity.hpp"
 #include "sphtube/terms/morris_monaghan_switch.hpp"
 #include "sphtube/terms/price08_conductivity.hpp"
+#include "sphtube/terms/price18_switch.hpp"
 #include "sphtube/terms/summation_density.hpp"
 #include "sphtube/terms/velocity_divergence.hpp"
 #include "sphtube/terms/worksheet_viscosity.hpp"
@@ -531,6 +532,64 @@ TEST_CASE("Cullen-Dehnen switch: the jump to alpha_loc, the decay time and the i
     const double expected = (ps[0].cs + ps[1].cs) / 2.0 - std::min(w, 0.0);
     CHECK(sum_i.v_sig == Approx(expected).epsilon(kRoundOff));
     CHECK(sum_j.v_sig == Approx(expected).epsilon(kRoundOff));
+  }
+}
+
+namespace {
+
+// Price et al. (2018) PASA 35, e031 (Phantom's form of the Cullen-Dehnen
+// switch, 1D): alpha_loc = max(alpha_min, min(alpha_max, 10 h^2 A / cs^2)),
+// A = max(-d(div v)/dt, 0), decay on tau = h / (0.1 cs), implicit.
+constexpr double kPrice18L = 0.1;
+double price18_loc(double h, double a, double cs) {
+  return std::max(kAlphaMin, std::min(kAlphaMax, 10.0 * h * h * a / (cs * cs)));
+}
+
+}  // namespace
+
+TEST_CASE("Price (2018) switch: alpha_loc from 10 h^2 A / cs^2, the jump and the implicit decay", "[unit][terms]") {
+  // Particles with h = 0.5, cs = 2 and h = 0.25, cs = 1 (positions play no part).
+  const std::vector<Particle> ps = {{0.0, 0.0, 1.0, 0.5, 1.0, 1.0, 1.0, 2.0}, {1.0, 0.0, 1.0, 0.25, 1.0, 1.0, 1.0, 1.0}};
+  const Fluid f = make_fluid(ps);
+  Price18Switch sw(kAlphaMax, kAlphaMin);
+  SECTION("alpha_loc: proportional to A below alpha_max, capped at it, alpha_min without compression") {
+    CHECK(Price18Switch::alpha_loc(10.0 * 0.25 * 0.4, 4.0, kAlphaMin, kAlphaMax) == Approx(0.25).epsilon(kRoundOff));
+    CHECK(Price18Switch::alpha_loc(10.0 * 0.25 * 4.0, 4.0, kAlphaMin, kAlphaMax) == kAlphaMax);
+    CHECK(Price18Switch::alpha_loc(0.0, 4.0, kAlphaMin, kAlphaMax) == kAlphaMin);
+    CHECK(Price18Switch::alpha_loc(1e-3, 4.0, kAlphaMin, kAlphaMax) == kAlphaMin);
+    CHECK(Price18Switch::alpha_loc(1.0, 0.0, kAlphaMin, kAlphaMax) == kAlphaMax);  // cold gas
+  }
+  SECTION("end_step: a rising compression lifts alpha to alpha_loc, at either sign of div v") {
+    ParticleState s = make_state(f);
+    s.alpha = {0.1, 0.1};
+    sw.div_v_previous() = {-1.0, 0.6};
+    const double dt = 0.1;
+    const std::vector<double> div_v = {-1.02, 0.5};  // A = 0.2 and 1
+    switch_step(sw, dt, s, f, div_v);
+    CHECK(s.alpha[0] == Approx(price18_loc(0.5, 0.2, 2.0)).epsilon(kRoundOff));  // 0.125
+    CHECK(s.alpha[1] == Approx(price18_loc(0.25, 1.0, 1.0)).epsilon(kRoundOff));  // 0.625, where div v > 0
+    CHECK(s.alpha[1] > 0.6);
+    CHECK(sw.div_v_previous() == div_v);
+  }
+  SECTION("end_step: above alpha_loc, the backward-Euler decay on tau = h / (0.1 cs)") {
+    ParticleState s = make_state(f);
+    const double alpha0[] = {0.9, 0.6};
+    s.alpha = {alpha0[0], alpha0[1]};
+    sw.div_v_previous() = {0.0, 0.0};
+    const double dt = 0.05;
+    const std::vector<double> div_v = {0.5, -0.01};  // A = 0 and 0.2
+    switch_step(sw, dt, s, f, div_v);
+    const double loc[] = {kAlphaMin, price18_loc(0.25, 0.2, 1.0)};  // 0.1, 0.125
+    for (std::size_t i = 0; i < 2; ++i) {
+      const double inv_tau = kPrice18L * ps[i].cs / ps[i].h;
+      CHECK(s.alpha[i] == Approx((alpha0[i] + dt * loc[i] * inv_tau) / (1.0 + dt * inv_tau)).epsilon(kRoundOff));
+    }
+    // a short step decays at the rate (alpha - alpha_loc) / tau
+    ParticleState t = make_state(f);
+    t.alpha = {0.9, 0.6};
+    sw.div_v_previous() = {0.5, 0.5};
+    switch_step(sw, 1e-6, t, f, {0.5, 0.5});
+    CHECK(0.9 - t.alpha[0] == Approx((0.9 - kAlphaMin) * kPrice18L * 2.0 / 0.5 * 1e-6).epsilon(1e-5));
   }
 }
 

@@ -33,7 +33,7 @@ enum class Boundary { kWall, kFrozen, kPeriodic, kOpen };
 enum class Placement { kEqualMass, kEqualSpacing };
 enum class SmoothingRule { kFixed, kAdaptive };
 enum class ViscosityForm { kNone, kWorksheet, kMonaghan97 };
-enum class ViscositySwitch { kNone, kMorrisMonaghan, kCullenDehnen };
+enum class ViscositySwitch { kNone, kMorrisMonaghan, kCullenDehnen, kPrice18 };
 enum class ConductivityForm { kNone, kPrice08 };
 enum class CourantSpeed { kSignal, kSound };
 
@@ -56,7 +56,8 @@ inline constexpr EnumName<ViscosityForm> kViscosityFormNames[] = {
 inline constexpr EnumName<ViscositySwitch> kViscositySwitchNames[] = {
     {"none", ViscositySwitch::kNone},
     {"morris-monaghan", ViscositySwitch::kMorrisMonaghan},
-    {"cullen-dehnen", ViscositySwitch::kCullenDehnen}};
+    {"cullen-dehnen", ViscositySwitch::kCullenDehnen},
+    {"price18", ViscositySwitch::kPrice18}};
 inline constexpr EnumName<ConductivityForm> kConductivityFormNames[] = {{"none", ConductivityForm::kNone},
                                                                         {"price08", ConductivityForm::kPrice08}};
 inline constexpr EnumName<CourantSpeed> kCourantSpeedNames[] = {{"signal", CourantSpeed::kSignal},

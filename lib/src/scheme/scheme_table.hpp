@@ -19,6 +19,7 @@
 #include "sphtube/terms/monaghan97_viscosity.hpp"
 #include "sphtube/terms/morris_monaghan_switch.hpp"
 #include "sphtube/terms/price08_conductivity.hpp"
+#include "sphtube/terms/price18_switch.hpp"
 #include "sphtube/terms/summation_density.hpp"
 #include "sphtube/terms/velocity_divergence.hpp"
 #include "sphtube/terms/worksheet_viscosity.hpp"
@@ -67,6 +68,8 @@ struct SchemeTable {
         case ViscositySwitch::kCullenDehnen:
           return pass(std::make_unique<CullenDehnenSwitch>(a_max, a_min, Kernel::kSupport), terms..., div_v,
                       CullenDehnenSignal{});
+        case ViscositySwitch::kPrice18:
+          return pass(std::make_unique<Price18Switch>(a_max, a_min), terms..., div_v);
       }
     }
     throw ConfigError("unknown viscosity switch");
