@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <type_traits>
 #include <utility>
 
 #include "scheme/force_pass.hpp"
@@ -49,46 +50,50 @@ struct SchemeTable {
                                                                                              force),
             std::move(alpha_switch)};
   }
-  // kViscous: the list has a viscosity, whose alpha a switch may set.
-  template <bool kViscous, class... Terms>
-  SchemeParts with_switch(Terms... terms) const {
-    const bool adaptive = p.smoothing == SmoothingRule::kAdaptive;
-    const VelocityDivergence div_v{{}, adaptive, {}};
-    const double a_max = p.alpha, a_min = p.alpha_min;
-    if (p.viscosity_switch == ViscositySwitch::kNone || !kViscous) {
-      if (p.viscosity_switch != ViscositySwitch::kNone) throw ConfigError("a viscosity switch needs a viscosity");
-      return adaptive ? pass(nullptr, terms..., div_v) : pass(nullptr, terms...);
-    }
-    if constexpr (kViscous) {
+  // Alpha: the viscosity's alpha (void without a viscosity). A switch sets
+  // each particle's (ParticleAlpha); so only these lists get one.
+  template <class Alpha, class Force, class... Terms>
+  SchemeParts with_switch(Force force, Terms... terms) const {
+    // adaptive h, and so the grad-h force, needs div v for dh/dt
+    constexpr bool kAdaptive = std::is_same_v<Force, GradHForce>;
+    const VelocityDivergence div_v{{}, kAdaptive, {}};
+    if constexpr (std::is_same_v<Alpha, ParticleAlpha>) {
+      const double a_max = p.alpha, a_min = p.alpha_min;
       switch (p.viscosity_switch) {
         case ViscositySwitch::kNone:
           break;
         case ViscositySwitch::kMorrisMonaghan:
-          return pass(std::make_unique<MorrisMonaghanSwitch>(a_max, a_min), terms..., div_v);
+          return pass(std::make_unique<MorrisMonaghanSwitch>(a_max, a_min), force, terms..., div_v);
         case ViscositySwitch::kCullenDehnen:
-          return pass(std::make_unique<CullenDehnenSwitch>(a_max, a_min, Kernel::kSupport), terms..., div_v,
+          return pass(std::make_unique<CullenDehnenSwitch>(a_max, a_min, Kernel::kSupport), force, terms..., div_v,
                       CullenDehnenSignal{});
         case ViscositySwitch::kPrice18:
-          return pass(std::make_unique<Price18Switch>(a_max, a_min), terms..., div_v);
+          return pass(std::make_unique<Price18Switch>(a_max, a_min), force, terms..., div_v);
       }
+      throw ConfigError("a per-particle alpha needs a viscosity switch");
+    } else {
+      if (p.viscosity_switch != ViscositySwitch::kNone) throw ConfigError("a viscosity switch needs a viscosity");
+      if constexpr (kAdaptive)
+        return pass(nullptr, force, terms..., div_v);
+      else
+        return pass(nullptr, force, terms...);
     }
-    throw ConfigError("unknown viscosity switch");
   }
-  template <bool kViscous, class... Terms>
+  template <class Alpha, class... Terms>
   SchemeParts with_conductivity(Terms... terms) const {
     if (p.conductivity == ConductivityForm::kPrice08)
-      return with_switch<kViscous>(terms..., Price08Conductivity{{}, p.alpha_u});
-    return with_switch<kViscous>(terms...);
+      return with_switch<Alpha>(terms..., Price08Conductivity{{}, p.alpha_u});
+    return with_switch<Alpha>(terms...);
   }
   template <class Force, class Alpha>
   SchemeParts with_viscosity(Force force, Alpha alpha) const {
     switch (p.viscosity) {
       case ViscosityForm::kNone:
-        return with_conductivity<false>(force);
+        return with_conductivity<void>(force);
       case ViscosityForm::kWorksheet:
-        return with_conductivity<true>(force, WorksheetViscosity<Alpha>{{}, alpha, p.beta, p.epsilon});
+        return with_conductivity<Alpha>(force, WorksheetViscosity<Alpha>{{}, alpha, p.beta, p.epsilon});
       case ViscosityForm::kMonaghan97:
-        return with_conductivity<true>(force, Monaghan97Viscosity<Alpha>{{}, alpha, p.beta});
+        return with_conductivity<Alpha>(force, Monaghan97Viscosity<Alpha>{{}, alpha, p.beta});
     }
     throw ConfigError("unknown viscosity form");
   }
