@@ -132,7 +132,7 @@ void read_input(const std::string& path, Inputs& inputs) {
     // A copy of stdin in a file, so the snapshot readers (which take a path,
     // and may be plugins) read it as any other file, after the kind was
     // sniffed; never committed, it is removed on the way out.
-    TempFile copy((std::filesystem::temp_directory_path() / "sphtube-plot-data").string());
+    TempFile copy = TempFile::scratch((std::filesystem::temp_directory_path() / "sphtube-plot-data").string());
     copy.write_all(text);
     try {
       return append(inputs.snapshots, read_all_snapshots(copy.path()));

@@ -68,7 +68,9 @@ class Writer {
       if (std::fflush(stdout) != 0) fail_io(std::string("cannot write <stdout>: ") + std::strerror(errno));
       return;
     }
-    const bool ok = std::fflush(file_) == 0 && fsync(fileno(file_)) == 0;
+    // A device or FIFO written directly cannot be fsync'ed (EINVAL), and
+    // there is no rename for the data to be on disk before.
+    const bool ok = std::fflush(file_) == 0 && (!temp_->renames() || fsync(fileno(file_)) == 0);
     const int close_status = std::fclose(file_);
     file_ = nullptr;
     if (!ok || close_status != 0) fail_io("cannot write '" + path_ + "': " + std::strerror(errno));

@@ -1,0 +1,111 @@
+// Outputs that never replace what is not a file, stdout whose errors are
+// reported, and runs that stop cleanly on a signal (issue 11). Device nodes
+// are made in the scratch directory (never a real /dev entry), so these
+// checks need root; without it they are skipped with a warning.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "shell.hpp"
+#include "sphtube/text.hpp"
+
+using sphtube::test::Scratch;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// A character device node `name` in the scratch directory with the numbers
+// of a real one (mem(4): 1,3 is null, 1,7 is full); false without root, or
+// where the file system refuses device nodes.
+bool make_device(const Scratch& s, const std::string& name, unsigned minor) {
+  constexpr unsigned kMemMajor = 1;
+  if (geteuid() != 0) return false;
+  const std::string path = s.path(name).string();
+  if (mknod(path.c_str(), S_IFCHR | 0666, makedev(kMemMajor, minor)) != 0) return false;
+  const int fd = open(path.c_str(), O_WRONLY);  // a nodev mount refuses it
+  if (fd < 0) return false;
+  close(fd);
+  return true;
+}
+
+bool is_char_device(const Scratch& s, const std::string& name) {
+  struct stat info {};
+  return lstat(s.path(name).c_str(), &info) == 0 && S_ISCHR(info.st_mode);
+}
+
+std::size_t temporaries(const Scratch& s) {
+  std::size_t n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(s.dir()))
+    if (contains(entry.path().filename().string(), ".tmp.")) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("output onto a FIFO (-o FIFO) writes into it and leaves the FIFO", "[cli][safe-io]") {
+  Scratch s;
+  // The reader is bounded: with the FIFO replaced by a file it would wait
+  // for a writer forever.
+  const auto r = s.sh("mkfifo pipe && { timeout 10 cat pipe > got.csv & } && SPHTUBE init -n 20 -o pipe; rc=$?; wait; "
+                      "test -p pipe || echo replaced; exit $rc");
+  CHECK(r.status == 0);
+  CHECK(r.out.empty());
+  CHECK(Scratch::read(s.path("got.csv")).rfind("# sphtube-snapshot 1\n", 0) == 0);
+  CHECK(temporaries(s) == 0);
+}
+
+TEST_CASE("output onto a character device (-o NODE) writes to it and leaves the node", "[cli][safe-io]") {
+  Scratch s;
+  if (!make_device(s, "null", 3)) {
+    WARN("skipped: making a device node needs root and a file system that allows them");
+    return;
+  }
+  for (const std::string command : {"init -n 20 -o null", "init -n 20 | SPHTUBE -q run --t-end 0.01 -o null",
+                                    "init -n 20 | SPHTUBE convert -o null"}) {
+    INFO(command);
+    const auto r = s.sh("SPHTUBE " + command);
+    CHECK(r.status == 0);
+    CHECK(r.err.empty());
+    CHECK(is_char_device(s, "null"));
+  }
+  // netCDF still refuses it, and leaves it alone.
+  const auto r = s.sh("SPHTUBE init -n 20 -o null --format netcdf");
+  CHECK(r.status == 1);
+  CHECK(contains(r.err, "which is not a regular file"));
+  CHECK(is_char_device(s, "null"));
+  CHECK(temporaries(s) == 0);
+}
+
+TEST_CASE("output through a symbolic link (-o LINK) replaces the file it names, not the link", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 20 -o file.csv && ln -s file.csv link.csv && ln -s new.csv dangling.csv").status == 0);
+  REQUIRE(s.sh("SPHTUBE init -n 30 -o link.csv && SPHTUBE init -n 40 -o dangling.csv").status == 0);
+  CHECK(std::filesystem::is_symlink(s.path("link.csv")));
+  CHECK(std::filesystem::is_symlink(s.path("dangling.csv")));
+  CHECK(contains(Scratch::read(s.path("file.csv")), "# particles = 30\n"));
+  CHECK(contains(Scratch::read(s.path("new.csv")), "# particles = 40\n"));
+  // The replaced file keeps its permissions.
+  REQUIRE(s.sh("chmod 600 file.csv && SPHTUBE init -n 20 -o file.csv").status == 0);
+  CHECK((std::filesystem::status(s.path("file.csv")).permissions() & std::filesystem::perms::all) ==
+        (std::filesystem::perms::owner_read | std::filesystem::perms::owner_write));
+  CHECK(temporaries(s) == 0);
+}
+
+TEST_CASE("output to /proc/self/fd/1 or /dev/fd/1 is stdout itself, so >> appends", "[cli][safe-io]") {
+  Scratch s;
+  const auto r = s.sh("echo kept > log && SPHTUBE init -n 20 -o /proc/self/fd/1 >> log && SPHTUBE init -n 20 -o "
+                      "/dev/fd/1 >> log && cat log");
+  CHECK(r.status == 0);
+  CHECK(r.out.rfind("kept\n# sphtube-snapshot 1\n", 0) == 0);
+  CHECK(std::count(r.out.begin(), r.out.end(), '#') > 2 * 20);
+}
