@@ -1,5 +1,6 @@
 add_executable(sphtube
   sphtube.cpp
+  checked_stdout.cpp
   common.cpp
   init.cpp
   run.cpp

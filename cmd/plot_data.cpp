@@ -523,7 +523,7 @@ int cmd_plot_data(const Context& ctx, const Args& args) {
     ctx.log->debug("{} snapshots", data.size());
   }
   std::cout << out << std::flush;
-  return std::cout ? 0 : 1;
+  return 0;  // main checks that stdout took it all
 }
 
 }  // namespace sphtube::cli

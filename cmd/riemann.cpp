@@ -81,7 +81,7 @@ int cmd_riemann(const Context&, const Args& args) {
     }
   }
   std::cout << out << std::flush;
-  return std::cout ? 0 : 1;
+  return 0;  // main checks that stdout took it all
 }
 
 }  // namespace sphtube::cli

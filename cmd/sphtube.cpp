@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "checked_stdout.hpp"
 #include "commands.hpp"
 #include "sphtube/error.hpp"
 #include "sphtube/version.hpp"
@@ -51,6 +52,15 @@ void print_usage(std::ostream& out) {
          "Example: sphtube init --scene sod | sphtube run | sphtube compare\n";
 }
 
+// rc, or 1 with the message if stdout lost some of what was written to it:
+// every command's output is checked once, here.
+int with_stdout_checked(const std::string& prefix, int rc) {
+  const std::string problem = stdout_problem();
+  if (problem.empty()) return rc;
+  std::cerr << prefix << ": error: " << problem << "\n";
+  return rc == 0 ? kExitRuntime : rc;
+}
+
 std::shared_ptr<spdlog::logger> make_logger(const std::string& name, int verbosity) {
   auto sink = std::make_shared<spdlog::sinks::stderr_sink_mt>();
   auto log = std::make_shared<spdlog::logger>(name, sink);
@@ -67,6 +77,7 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& name, int verbosi
 
 int main(int argc, char** argv) {
   using namespace sphtube::cli;
+  check_stdout_writes();
   Context ctx;
   for (int i = 0; i < argc; ++i) ctx.command_line += (i ? " " : "") + std::string(i ? argv[i] : "sphtube");
   int i = 1;
@@ -82,10 +93,10 @@ int main(int argc, char** argv) {
       ctx.progress = true;
     } else if (arg == "--version") {
       std::cout << "sphtube " << sphtube::version() << "\n";
-      return 0;
+      return with_stdout_checked("sphtube", 0);
     } else if (arg == "-h" || arg == "--help") {
       print_usage(std::cout);
-      return 0;
+      return with_stdout_checked("sphtube", 0);
     } else if (!arg.empty() && arg[0] == '-') {
       std::cerr << "sphtube: unrecognised option '" << arg << "'\nTry 'sphtube --help'.\n";
       return kExitUsage;
@@ -109,7 +120,7 @@ int main(int argc, char** argv) {
   ctx.log = make_logger(prefix, ctx.verbosity);
   const Args args(argv + i + 1, argv + argc);
   try {
-    return command->run(ctx, args);
+    return with_stdout_checked(prefix, command->run(ctx, args));
   } catch (const UsageError& e) {
     std::cerr << prefix << ": " << e.what() << "\nTry '" << prefix << " --help'.\n";
     return kExitUsage;

@@ -111,7 +111,7 @@ int cmd_sweep(const Context& ctx, const Args& args) {
     out += "," + status + "\n";
   }
   std::cout << out << std::flush;
-  return std::cout ? 0 : 1;
+  return 0;  // main checks that stdout took it all
 }
 
 }  // namespace sphtube::cli

@@ -60,7 +60,8 @@ class Writer {
     const std::string text = (count_ ? "\n\n" : "") + render(snapshot);
     std::FILE* out = file_ ? file_ : stdout;
     if (std::fwrite(text.data(), 1, text.size(), out) != text.size() || std::fflush(out) != 0)
-      fail_io("cannot write '" + (path_ == "-" ? std::string("<stdout>") : path_) + "': " + std::strerror(errno));
+      fail_io((path_ == "-" ? std::string("cannot write <stdout>") : "cannot write '" + path_ + "'") + ": " +
+              std::strerror(errno));
     ++count_;
   }
   void commit() {

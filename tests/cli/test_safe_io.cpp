@@ -109,3 +109,27 @@ TEST_CASE("output to /proc/self/fd/1 or /dev/fd/1 is stdout itself, so >> append
   CHECK(r.out.rfind("kept\n# sphtube-snapshot 1\n", 0) == 0);
   CHECK(std::count(r.out.begin(), r.out.end(), '#') > 2 * 20);
 }
+
+TEST_CASE("every command reports a stdout it could not write, with the cause", "[cli][safe-io]") {
+  Scratch s;
+  if (!make_device(s, "full", 7)) {
+    WARN("skipped: making a device node needs root and a file system that allows them");
+    return;
+  }
+  REQUIRE(s.sh("SPHTUBE init -n 40 --no-history > in.csv").status == 0);
+  const std::string kFull = ": error: cannot write <stdout>: No space left on device\n";
+  for (const std::string command :
+       {"compare in.csv", "compare in.csv --format csv", "plugins", "init --print-scene sod", "init --list",
+        "riemann", "plot-data in.csv", "sweep --n 40:80:x2 --variant fixed", "init -n 20", "convert in.csv",
+        "run --help"}) {
+    INFO(command);
+    const auto r = s.sh("SPHTUBE -q " + command + " > full");
+    CHECK(r.status == 1);
+    const std::string name = command.substr(0, command.find(' '));
+    CHECK(r.err.rfind("sphtube " + name + ": error: cannot write <stdout>: No space left on device", 0) == 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  const auto r = s.sh("SPHTUBE --version > full");
+  CHECK(r.status == 1);
+  CHECK(r.err == "sphtube" + kFull);
+}
