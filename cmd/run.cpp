@@ -2,9 +2,12 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "commands.hpp"
@@ -48,6 +51,44 @@ class ProgressBar {
   bool drawn_ = false;
   std::chrono::steady_clock::time_point last_{};
 };
+
+// The signal that asked the run to stop, 0 if none: all a handler may do
+// is set a flag, which the driver reads between steps.
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void request_stop(int signal) { stop_signal = signal; }
+
+// SIGINT, SIGTERM and SIGHUP finish the current step instead of killing the
+// run, so it can write the last completed state and remove its temporary
+// file; a second one kills as before (SA_RESETHAND), for a run stuck in a
+// write. SA_RESTART keeps a signal from failing a write with EINTR. A
+// signal ignored when sphtube started (nohup, a shell's background job)
+// stays ignored.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    action.sa_flags = SA_RESTART | SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    for (std::size_t k = 0; k < kSignals.size(); ++k) {
+      sigaction(kSignals[k], nullptr, &previous_[k]);
+      if (previous_[k].sa_handler != SIG_IGN) sigaction(kSignals[k], &action, nullptr);
+    }
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+  ~StopOnSignals() {
+    for (std::size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &previous_[k], nullptr);
+  }
+
+ private:
+  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
+  std::array<struct sigaction, kSignals.size()> previous_{};
+};
+
+// A process stopped by signal N exits 128 + N (bash(1), EXIT STATUS).
+constexpr int kExitSignalBase = 128;
 
 }  // namespace
 
@@ -100,6 +141,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   snapshot.source = std::string("sphtube ") + version();
   snapshot.info.clear();
 
+  const StopOnSignals stop_on_signals;
   auto writer = open_snapshot_writer(vm["output"].as<std::string>(), write_options(vm));
   auto sim = make_simulation(snapshot.scene, snapshot.particles, snapshot.time, snapshot.step, threads);
   const auto start = std::chrono::steady_clock::now();
@@ -143,8 +185,16 @@ int cmd_run(const Context& ctx, const Args& args) {
     emit(s, t, step, "failed");
     writer->commit();
   };
+  opts.stop_requested = [] { return stop_signal != 0; };
   const RunReport report = run(*sim, opts);
   bar.finish();
+  if (report.interrupted) {
+    emit(sim->state(), sim->time(), sim->step_count(), "interrupted");
+    writer->commit();
+    ctx.log->warn("stopped by SIG{} at t = {}, step {}: wrote the last completed step with status = interrupted",
+                  sigabbrev_np(stop_signal), format_double(sim->time()), sim->step_count());
+    return kExitSignalBase + stop_signal;
+  }
   writer->commit();
   const double e_drift = (report.final.energy - report.initial.energy) / std::abs(report.initial.energy);
   const double p_scale = std::max(report.final.abs_momentum, report.initial.abs_momentum);

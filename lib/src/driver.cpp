@@ -61,6 +61,10 @@ RunReport run(Simulation& sim, const RunOptions& opts) {
   try {
     for (const double t_out : outputs) {
       while (sim.time() < t_out) {
+        if (opts.stop_requested && opts.stop_requested()) {
+          report.interrupted = true;
+          break;
+        }
         double dt = sim.allowed_dt();
         const double remaining = t_out - sim.time();
         // Land exactly on the output time; avoid a sliver step after a
@@ -80,6 +84,7 @@ RunReport run(Simulation& sim, const RunOptions& opts) {
         sim.step(dt == remaining ? t_out : sim.time() + dt);
         if (opts.on_step) opts.on_step(sim.time(), sim.step_count());
       }
+      if (report.interrupted) break;
       if (opts.on_output) opts.on_output(sim.state(), sim.time(), sim.step_count());
     }
   } catch (const PhysicsError&) {

@@ -133,3 +133,56 @@ TEST_CASE("every command reports a stdout it could not write, with the cause", "
   CHECK(r.status == 1);
   CHECK(r.err == "sphtube" + kFull);
 }
+
+namespace {
+
+// Starts `command` (a shell line, SPHTUBE the binary) with SIGINT, SIGTERM
+// and SIGHUP at their defaults: a shell's background job would start with
+// SIGINT ignored, which sphtube rightly keeps.
+pid_t start(const Scratch& s, const std::string& command) {
+  const std::string line = "cd '" + s.dir().string() + "' && exec " + std::string(SPHTUBE_BINARY) + " " + command;
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&defaults, sig);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+  const char* argv[] = {"/bin/sh", "-c", line.c_str(), nullptr};
+  pid_t pid = -1;
+  const int error = posix_spawn(&pid, "/bin/sh", nullptr, &attr, const_cast<char* const*>(argv), environ);
+  posix_spawnattr_destroy(&attr);
+  return error == 0 ? pid : -1;
+}
+
+}  // namespace
+
+TEST_CASE("a signal stops run after a step, with the last state written and no temporary left", "[cli][safe-io]") {
+  Scratch s;
+  // Long enough not to end before the signal: measured about 4 s to t = 0.2.
+  REQUIRE(s.sh("SPHTUBE init -n 4000 > in.csv").status == 0);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    INFO("signal " << sig);
+    std::filesystem::remove(s.path("out.csv"));
+    const pid_t pid = start(s, "-q run in.csv -o out.csv 2> err");
+    REQUIRE(pid > 0);
+    // Signal once the run has its temporary file, and a few steps more.
+    constexpr auto kPoll = std::chrono::milliseconds(10), kSteps = std::chrono::milliseconds(200);
+    for (int k = 0; k < 1000 && temporaries(s) == 0; ++k) std::this_thread::sleep_for(kPoll);
+    std::this_thread::sleep_for(kSteps);
+    REQUIRE(kill(pid, sig) == 0);
+    int raw = 0;
+    REQUIRE(waitpid(pid, &raw, 0) == pid);
+    CHECK(WIFEXITED(raw));
+    CHECK(WEXITSTATUS(raw) == 128 + sig);
+    CHECK(temporaries(s) == 0);
+    REQUIRE(s.exists("out.csv"));
+    const std::string out = Scratch::read(s.path("out.csv"));
+    CHECK(contains(out, "# status = interrupted\n"));
+    CHECK_FALSE(contains(out, "# time = 0.2\n"));
+    const auto last = s.sh("SPHTUBE compare out.csv --format csv");
+    CHECK(last.status == 0);
+    const std::string err = Scratch::read(s.path("err"));
+    CHECK(contains(err, "stopped by SIG"));
+  }
+}

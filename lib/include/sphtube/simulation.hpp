@@ -57,6 +57,7 @@ struct RunReport {
   double wall_seconds = 0.0;
   double ns_per_particle_step = 0.0;
   Totals initial, final;
+  bool interrupted = false;  // stop_requested said so before t_end
 };
 
 struct RunOptions {
@@ -69,11 +70,15 @@ struct RunOptions {
   // Called with the last good state when a step fails, before the
   // PhysicsError is rethrown; may be empty.
   std::function<void(const ParticleState&, double time, long step)> on_failure;
+  // Asked between steps; true stops the run there, with the state of the
+  // last completed step and RunReport::interrupted set. May be empty.
+  std::function<bool()> stop_requested;
 };
 
 // Steps the simulation to opts.t_end, shortening steps to land exactly on
 // each output time. On a PhysicsError it first hands the last good state to
-// on_failure, then rethrows.
+// on_failure, then rethrows. Stopped by stop_requested, it returns early
+// without an output for the time it had not reached.
 RunReport run(Simulation& sim, const RunOptions& opts);
 
 }  // namespace sphtube
