@@ -1,9 +1,11 @@
 #include "common.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <iostream>
 
+#include "sphtube/numbers.hpp"
 #include "sphtube/text.hpp"
 
 namespace sphtube::cli {
@@ -18,6 +20,10 @@ po::variables_map parse_options(const Args& args, const po::options_description&
   } catch (const po::error& e) {
     throw UsageError(e.what());
   }
+  // Boost reads "nan" and "inf" as numbers; no option means either.
+  for (const auto& [name, value] : vm)
+    if (const auto* number = boost::any_cast<double>(&value.value()); number && !std::isfinite(*number))
+      throw UsageError("option '--" + name + "': '" + format_double(*number) + "' is not a finite number");
   return vm;
 }
 
@@ -40,6 +46,9 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   const auto list = parse_double_list(text);
   if (list.bad) throw UsageError("option '" + option + "': '" + std::string(*list.bad) + "' is not a number");
   const std::vector<double>& out = list.values;
+  for (const double value : out)
+    if (!std::isfinite(value))
+      throw UsageError("option '" + option + "': '" + format_double(value) + "' is not a finite number");
   if (out.size() != count)
     throw UsageError("option '" + option + "' takes " + std::to_string(count) + " comma-separated numbers, got '" +
                      text + "'");
@@ -70,6 +79,15 @@ void add_selection_options(po::options_description& options) {
   options.add_options()
       ("snapshot", po::value<long>(), "read the K-th snapshot of the input (0 is the first)")
       ("time", po::value<double>(), "read the snapshot whose time is nearest T");
+}
+
+long bounded_option(const po::variables_map& vm, const std::string& name, long least, long most) {
+  const auto& value = vm[name].value();
+  const long number = value.type() == typeid(int) ? boost::any_cast<int>(value) : boost::any_cast<long>(value);
+  if (number < least) throw UsageError("--" + name + " must be at least " + std::to_string(least));
+  if (number > most)
+    throw UsageError("--" + name + " must be at most " + std::to_string(most) + ", got " + std::to_string(number));
+  return number;
 }
 
 SnapshotSelection selection_of(const po::variables_map& vm) {

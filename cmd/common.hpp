@@ -61,4 +61,12 @@ void add_history(Snapshot& snapshot, const Context& ctx, const po::variables_map
 void add_selection_options(po::options_description& options);
 SnapshotSelection selection_of(const po::variables_map& vm);
 
+// The value of a whole-number option, checked to be in [least, most]; a
+// usage error naming the option otherwise.
+long bounded_option(const po::variables_map& vm, const std::string& name, long least, long most);
+
+// Threads (run --threads, sweep --threads and --jobs) beyond this are a typo:
+// libgomp fails or stalls creating ten thousand.
+inline constexpr long kMaxThreads = 256;
+
 }  // namespace sphtube::cli

@@ -31,6 +31,7 @@ namespace {
 // pixels per panel, so 1001 points draw the waves as sharp as the pixels.
 constexpr long kExactPointsDefault = 1001;
 constexpr long kExactPointsMinimum = 2;
+constexpr long kExactPointsMaximum = 10'000'000;  // as riemann --points: 0.6 GB per snapshot
 
 // --size defaults: pixels for png and svg, inches for pdfcairo.
 struct FigureSize {
@@ -503,8 +504,7 @@ int cmd_plot_data(const Context& ctx, const Args& args) {
   script.command_line = ctx.command_line;
   script.terminal = parse_terminal(vm["terminal"].as<std::string>());
   if (vm.count("size")) script.size = parse_size(vm["size"].as<std::string>(), script.terminal);
-  const long points = vm["points"].as<long>();
-  if (points < kExactPointsMinimum) throw UsageError("--points must be at least 2");
+  const long points = bounded_option(vm, "points", kExactPointsMinimum, kExactPointsMaximum);
   const auto paths = vm.count("input") ? vm["input"].as<std::vector<std::string>>() : std::vector<std::string>{"-"};
   if (std::count(paths.begin(), paths.end(), "-") > 1) throw UsageError("stdin ('-') can be read only once");
 

@@ -1,12 +1,18 @@
 // sphtube riemann: the exact solution of a Riemann problem.
+#include <cmath>
+#include <initializer_list>
 #include <iostream>
 
 #include "commands.hpp"
+#include "sphtube/error.hpp"
 #include "sphtube/numbers.hpp"
 #include "sphtube/riemann.hpp"
 #include "sphtube/scene.hpp"
 
 namespace sphtube::cli {
+
+// 10^7 points is 0.6 GB of CSV, finer than any snapshot a run can make.
+constexpr long kMaxPoints = 10'000'000;
 
 int cmd_riemann(const Context&, const Args& args) {
   po::options_description options("Options");
@@ -51,15 +57,24 @@ int cmd_riemann(const Context&, const Args& args) {
   const double t = vm.count("time") ? vm["time"].as<double>() : p.t_end;
   const double xmin = vm.count("xmin") ? vm["xmin"].as<double>() : p.xmin;
   const double xmax = vm.count("xmax") ? vm["xmax"].as<double>() : p.xmax;
-  const long points = vm["points"].as<long>();
-  if (points < 2) throw UsageError("--points must be at least 2");
+  const long points = bounded_option(vm, "points", 2, kMaxPoints);
   if (!(xmin < xmax)) throw UsageError("need --xmin < --xmax");
   if (t < 0.0) throw UsageError("--time must be >= 0");
 
   const riemann::Solver solver(left, right, gamma);
+  // States whose solution a double cannot hold (p 1e308 | 1e-308) give inf
+  // and nan; say so instead of printing them.
+  const auto finite = [&](const std::string& where, std::initializer_list<double> values) {
+    for (const double value : values)
+      if (!std::isfinite(value))
+        throw Error("the solution is not finite " + where + " (" + format_double(value) +
+                    "): the states are beyond what a double holds");
+  };
   std::string out;
   if (vm.count("star")) {
     const auto& s = solver.star();
+    finite("in the star state", {s.p_star, s.v_star, s.rho_star_left, s.rho_star_right, s.left.speed, s.left.head,
+                                 s.left.tail, s.right.speed, s.right.head, s.right.tail});
     out = "p_star,v_star,rho_star_left,rho_star_right,left_wave,left_speed,left_head,left_tail,"
           "right_wave,right_speed,right_head,right_tail,contact_speed,vacuum,vacuum_front_left,vacuum_front_right\n";
     const auto wave = [&](const riemann::Wave& w) {
@@ -76,6 +91,7 @@ int cmd_riemann(const Context&, const Args& args) {
       // Equally spaced, both ends included exactly.
       const double x = k + 1 == points ? xmax : xmin + (xmax - xmin) * static_cast<double>(k) / (points - 1);
       const riemann::State st = solver.sample(x, x0, t);
+      finite("at x = " + format_double(x), {st.rho, st.v, st.p, riemann::specific_internal_energy(st, gamma)});
       out += format_double(x) + "," + format_double(st.rho) + "," + format_double(st.v) + "," + format_double(st.p) +
              "," + format_double(riemann::specific_internal_energy(st, gamma)) + "\n";
     }

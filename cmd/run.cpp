@@ -87,6 +87,10 @@ class StopOnSignals {
   std::array<struct sigaction, kSignals.size()> previous_{};
 };
 
+// Snapshots one run may write with --every: a longer list of output times is
+// a typo in DT, and would hold the run building it.
+constexpr long kMaxOutputs = 100'000;
+
 // A process stopped by signal N exits 128 + N (bash(1), EXIT STATUS).
 constexpr int kExitSignalBase = 128;
 
@@ -119,14 +123,19 @@ int cmd_run(const Context& ctx, const Args& args) {
                options);
     return 0;
   }
-  const int threads = vm["threads"].as<int>();
-  if (threads < 1) throw UsageError("--threads must be at least 1");
+  const int threads = static_cast<int>(bounded_option(vm, "threads", 1, kMaxThreads));
   const std::string input = vm["input"].as<std::string>();
   Snapshot snapshot = read_snapshot(input, selection_of(vm));
   if (vm.count("set"))
     for (const auto& assignment : vm["set"].as<std::vector<std::string>>()) {
       const auto key_value = split_once(assignment, "=");
       if (!key_value) throw UsageError("--set '" + assignment + "': expected section.key=value");
+      // The particles were placed by init: such a key would only make the
+      // metadata (and compare's exact solution) disagree with them.
+      if (is_initial_condition_key(std::string(key_value->first)))
+        throw UsageError("--set '" + assignment + "': " + std::string(key_value->first) +
+                         " sets the initial particles, which run does not place; use 'sphtube init --set " +
+                         assignment + "'");
       snapshot.scene.set(std::string(key_value->first), std::string(key_value->second));
     }
   const SceneParams& params = snapshot.scene.params();
@@ -136,6 +145,10 @@ int cmd_run(const Context& ctx, const Args& args) {
     throw UsageError("the end time " + format_double(t_end) + " is not after the snapshot's time " +
                      format_double(snapshot.time));
   if (every < 0.0) throw UsageError("--every must be >= 0");
+  if (every > 0.0 && (t_end - snapshot.time) / every > static_cast<double>(kMaxOutputs))
+    throw UsageError(std::string(vm.count("every") ? "--every" : "the scene's output.every") + " " +
+                     format_double(every) + " asks for more than " + std::to_string(kMaxOutputs) +
+                     " snapshots before t = " + format_double(t_end));
   if (vm.count("t-end")) snapshot.scene.set("scene.t_end", format_double(t_end));
   add_history(snapshot, ctx, vm);
   snapshot.source = std::string("sphtube ") + version();

@@ -65,10 +65,8 @@ int cmd_sweep(const Context& ctx, const Args& args) {
                options);
     return 0;
   }
-  const int jobs = vm["jobs"].as<int>();
-  if (jobs < 1) throw UsageError("--jobs must be at least 1");
-  const int threads = vm["threads"].as<int>();
-  if (threads < 1) throw UsageError("--threads must be at least 1");
+  const int jobs = static_cast<int>(bounded_option(vm, "jobs", 1, kMaxThreads));
+  const int threads = static_cast<int>(bounded_option(vm, "threads", 1, kMaxThreads));
   const int repeat = vm["repeat"].as<int>();
   if (repeat < 1) throw UsageError("--repeat must be at least 1");
   std::vector<long> ns;

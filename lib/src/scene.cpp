@@ -1,8 +1,10 @@
 #include "sphtube/scene.hpp"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "scene_table.hpp"
 #include "sphtube/boundary.hpp"
@@ -21,6 +23,10 @@ namespace {
 constexpr double kAutoMarginSupports = 1.5;
 // Fewer moving particles than this cannot carry a kernel sum.
 constexpr long kMinMoving = 4;
+// More particles than this is a typo, not a run: 10^8 particles hold about
+// 12 GB of state and rates, and a 1D run's cost grows as n^2 (more particles
+// and proportionally more steps).
+constexpr long kMaxParticles = 100'000'000;
 
 // Where each key's value came from, and its text, for the errors of checks
 // that relate several keys: "tube.ini:7: left.rho: ...".
@@ -103,6 +109,8 @@ void check_scheme(const SceneParams& p, const Sources& s) {
   if (p.n < least)
     throw s.error("particles.n", "must be at least " + std::to_string(least) + " (frozen particles plus " +
                                      std::to_string(kMinMoving) + ")");
+  if (p.n > kMaxParticles)
+    throw s.error("particles.n", "must be at most " + std::to_string(kMaxParticles) + ", got " + s.text("particles.n"));
   if (p.jump_width > 0.0 && (!is_riemann_problem(p) || is_vacuum(p.left) || is_vacuum(p.right)))
     throw s.error("particles.jump_width", "a smoothed jump needs two gas states (no vacuum, no domain.x1, no perturb)");
   if (p.viscosity_switch != ViscositySwitch::kNone && (p.alpha_min < 0.0 || p.alpha_min > p.alpha))
@@ -292,6 +300,13 @@ bool is_scene_key(const std::string& key) {
   for (const auto& k : scene_keys())
     if (key == k.name) return true;
   return false;
+}
+
+bool is_initial_condition_key(const std::string& key) {
+  static const std::array<std::string_view, 5> kSections = {"left.", "right.", "third.", "perturb.", "particles."};
+  for (const auto section : kSections)
+    if (key.rfind(section, 0) == 0) return true;
+  return key == "domain.x0" || key == "domain.x1";
 }
 
 }  // namespace sphtube

@@ -186,3 +186,68 @@ TEST_CASE("a signal stops run after a step, with the last state written and no t
     CHECK(contains(err, "stopped by SIG"));
   }
 }
+
+TEST_CASE("counts, lengths and thread numbers have bounds named in the error", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 40 > in.csv").status == 0);
+  struct Case {
+    std::string command;
+    int status;
+    std::string message;  // in the one line on stderr
+  };
+  // timeout: before the bounds, --every 1e-300 built its list of output
+  // times forever.
+  const std::vector<Case> cases = {
+      {"init -n 1000000000000 -o out.csv", 1, "particles.n: must be at most 100000000, got 1000000000000"},
+      {"run in.csv --every 1e-300 -o out.csv", 2, "--every 1e-300 asks for more than 100000 snapshots"},
+      {"run in.csv --threads 10000 -o out.csv", 2, "--threads must be at most 256, got 10000"},
+      {"sweep --jobs 10000 > out.csv", 2, "--jobs must be at most 256, got 10000"},
+      {"riemann --points 100000000 > out.csv", 2, "--points must be at most 10000000, got 100000000"},
+      {"plot-data in.csv --points 100000000000 > out.csv", 2, "--points must be at most 10000000"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.command);
+    const auto r = s.sh("timeout 20 SPHTUBE " + c.command);
+    CHECK(r.status == c.status);
+    const std::string name = c.command.substr(0, c.command.find(' '));
+    CHECK(r.err.rfind("sphtube " + name + ": ", 0) == 0);
+    CHECK(contains(r.err.substr(0, r.err.find('\n')), c.message));
+    CHECK((!s.exists("out.csv") || std::filesystem::file_size(s.path("out.csv")) == 0));
+    std::filesystem::remove(s.path("out.csv"));
+  }
+}
+
+TEST_CASE("non-finite option values and init-only keys are usage errors", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 40 > in.csv").status == 0);
+  for (const std::string command :
+       {"run in.csv --every nan", "run in.csv --t-end inf", "run in.csv --time nan", "compare in.csv --time nan",
+        "riemann --time nan", "riemann --left 1,0,nan", "riemann --gamma inf"}) {
+    INFO(command);
+    const auto r = s.sh("SPHTUBE " + command + " > out.csv");
+    CHECK(r.status == 2);
+    CHECK(contains(r.err, "is not a finite number\nTry 'sphtube "));
+    CHECK(std::filesystem::file_size(s.path("out.csv")) == 0);
+  }
+  std::filesystem::remove(s.path("out.csv"));
+  for (const std::string key : {"left.p=10", "right.rho=2", "particles.n=100", "domain.x0=0.3", "perturb.kind=none"}) {
+    INFO(key);
+    const auto r = s.sh("SPHTUBE run in.csv --set " + key + " -o out.csv");
+    CHECK(r.status == 2);
+    CHECK(contains(r.err, "sets the initial particles, which run does not place; use 'sphtube init --set " + key + "'"));
+    CHECK_FALSE(s.exists("out.csv"));
+  }
+  // A key of the scheme is still the run's to change.
+  CHECK(s.sh("SPHTUBE run in.csv --t-end 0.01 --set viscosity.alpha=0.5 -o out.csv").status == 0);
+}
+
+TEST_CASE("riemann refuses states whose solution a double cannot hold", "[cli][safe-io]") {
+  Scratch s;
+  for (const std::string extra : {"", " --star"}) {
+    INFO(extra);
+    const auto r = s.sh("SPHTUBE riemann --left 1,0,1e308 --right 1,0,1e-308" + extra);
+    CHECK(r.status == 1);
+    CHECK(r.err.rfind("sphtube riemann: error: the solution is not finite", 0) == 0);
+    CHECK(r.out.empty());
+  }
+}

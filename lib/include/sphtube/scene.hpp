@@ -26,6 +26,9 @@ struct SceneKey {
 const std::vector<SceneKey>& scene_keys();
 // Whether key ("section.key") is one of scene_keys().
 bool is_scene_key(const std::string& key);
+// Whether key only describes the initial particles (the states, the jumps,
+// the perturbation, the placement): init uses it, a run cannot change it.
+bool is_initial_condition_key(const std::string& key);
 
 // kOpen: no ghosts, a free surface (gas next to vacuum, or gas that may
 // leave the tube without meeting a wall).
