@@ -46,6 +46,11 @@ constexpr std::size_t kErrorSize = 4096;          // plugin messages longer than
 constexpr std::size_t kProbeBytes = 64;           // enough for every format's magic
 constexpr double kMaxCount = 1e12;                // a step count beyond this is a typo, not a run
 const std::vector<std::string> kPositiveFields = {"m", "h", "rho"};
+const std::vector<std::string> kNonNegativeFields = {"u", "p"};
+
+bool listed(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
 
 std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 
@@ -163,10 +168,9 @@ class PluginReader final : public SnapshotReader {
  public:
   PluginReader(std::shared_ptr<const FormatPlugin> plugin, const std::string& path) : plugin_(std::move(plugin)) {
     std::vector<sphtube_field_spec> specs;
-    for (const auto& name : snapshot_columns()) {
-      const bool positive = std::find(kPositiveFields.begin(), kPositiveFields.end(), name) != kPositiveFields.end();
-      specs.push_back({name.c_str(), positive ? SPHTUBE_FIELD_POSITIVE : 0u});
-    }
+    for (const auto& name : snapshot_columns())
+      specs.push_back({name.c_str(), (listed(kPositiveFields, name) ? SPHTUBE_FIELD_POSITIVE : 0u) |
+                                         (listed(kNonNegativeFields, name) ? SPHTUBE_FIELD_NON_NEGATIVE : 0u)});
     char error[kErrorSize] = "";
     check(*plugin_, plugin_->api().open_reader(path.c_str(), specs.data(), specs.size(), &reader_, error,
                                                sizeof error),
@@ -241,7 +245,29 @@ class PluginReader final : public SnapshotReader {
       std::copy(view.fields[c].values, view.fields[c].values + view.n_particles, arrays[c]->begin());
     }
     std::fill(p.omega.begin(), p.omega.end(), 1.0);
+    check_particles(s, origin, view.line);
     return s;
+  }
+
+  // What the plugin cannot know: the rows against the scene, the order of
+  // the rows, and (for a plugin older than the flag) u, p >= 0. A row's
+  // line is the header's plus its index plus 1 where the format has lines.
+  static void check_particles(const Snapshot& s, const std::string& origin, std::size_t header_line) {
+    const ParticleState& p = s.particles;
+    const auto place = [&](std::size_t i) { return header_line == 0 ? 0 : header_line + 1 + i; };
+    const auto particle = [&](std::size_t i) { return header_line == 0 ? "particle " + std::to_string(i) + ": " : ""; };
+    if (static_cast<long>(p.size()) != s.scene.params().n)
+      input_error(origin, header_line,
+                  std::to_string(p.size()) + " particle rows, but the scene's particles.n is " +
+                      std::to_string(s.scene.params().n));
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (i > 0 && !(p.x[i] >= p.x[i - 1]))
+        input_error(origin, place(i),
+                    particle(i) + "particles are not sorted by x (x = " + format_double(p.x[i]) + " after " +
+                        format_double(p.x[i - 1]) + ")");
+      if (!(p.u[i] >= 0.0)) input_error(origin, place(i), particle(i) + "u must be >= 0, got " + format_double(p.u[i]));
+      if (!(p.p[i] >= 0.0)) input_error(origin, place(i), particle(i) + "p must be >= 0, got " + format_double(p.p[i]));
+    }
   }
 
   std::shared_ptr<const FormatPlugin> plugin_;

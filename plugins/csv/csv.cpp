@@ -24,6 +24,11 @@ namespace {
 constexpr const char* kMagic = "sphtube-snapshot";
 constexpr const char* kFormatVersion = "1";  // of the CSV layout, on its first line
 constexpr std::size_t kMaxParticles = 1'000'000'000'000;  // a count beyond this is a typo, not a run
+// Rows reserved ahead of reading them: the columns grow with the rows the
+// stream really has, never with the count its metadata claims (a 10 kB file
+// that says 10^8 particles must not zero-fill gigabytes before it is found
+// short).
+constexpr std::size_t kRowsReserved = 1 << 16;
 
 std::string render(const sphtube_snapshot& s) {
   std::string out;
@@ -136,7 +141,8 @@ class Reader {
 
     // Header: the requested columns, in any order; no unknown or repeated ones.
     const CsvHeader header(line, spec_names_);
-    columns_.assign(specs_.size(), std::vector<double>(*count));
+    columns_.assign(specs_.size(), {});
+    for (auto& column : columns_) column.reserve(std::min(*count, kRowsReserved));
     std::vector<double> row(header.size());
     for (std::size_t i = 0; i < *count; ++i) {
       if (!read_line(line) || line.empty())
@@ -145,7 +151,7 @@ class Reader {
       for (std::size_t r = 0; r < specs_.size(); ++r) {
         const auto column = header.column(r);
         if (const auto problem = field_value_problem(specs_[r], row[column])) fail_at(column + 1, *problem);
-        columns_[r][i] = row[column];
+        columns_[r].push_back(row[column]);
       }
     }
     // After the rows: the end of the stream or a blank separator.

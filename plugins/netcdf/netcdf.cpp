@@ -29,6 +29,7 @@ constexpr const char* kConventions = "CF-1.8";
 constexpr const char* kFormatAttribute = "sphtube_netcdf_format";
 constexpr const char* kFormatVersion = "1";  // of this layout
 constexpr int kMaxDeflate = 9;               // zlib's highest level
+constexpr double kDeflateMaxRatio = 1032.0;  // deflate's best compression (see Reader)
 // Byte shuffling before deflate groups the exponent bytes of the doubles,
 // which is what compresses; it is only applied with deflate.
 constexpr int kShuffle = 1;
@@ -249,10 +250,23 @@ class Reader {
       fail("unknown sphtube netCDF layout '" + layout + "' (this sphtube reads " + kFormatVersion + ")");
     time_dim_ = dimension(kTimeDim, snapshots_);
     particle_dim_ = dimension(kParticleDim, particles_);
+    // The dimensions are checked against the file before anything of their
+    // size is allocated: no file holds its doubles in less than 1/1032 of
+    // their bytes, deflate's best ratio (zlib's technical details, "Maximum
+    // compression factor"); so a 19 kB file cannot declare 10^8 particles.
+    const double declared_bytes = static_cast<double>(specs_.size()) * static_cast<double>(snapshots_) *
+                                  static_cast<double>(particles_) * sizeof(double);
+    if (declared_bytes / kDeflateMaxRatio > static_cast<double>(info.st_size))
+      fail("declares " + std::to_string(snapshots_) + " snapshots of " + std::to_string(particles_) +
+           " particles, more than a file of " + std::to_string(info.st_size) + " bytes can hold");
     time_var_ = variable(kTimeDim, NC_DOUBLE, {time_dim_});
     step_var_ = variable(kStepVar, NC_INT64, {time_dim_});
     info_var_ = variable(kInfoVar, NC_STRING, {time_dim_});
-    for (const auto& spec : specs_) field_vars_.push_back(variable(spec.name, NC_DOUBLE, {time_dim_, particle_dim_}));
+    time_fill_ = fill_value(time_var_);
+    for (const auto& spec : specs_) {
+      field_vars_.push_back(variable(spec.name, NC_DOUBLE, {time_dim_, particle_dim_}));
+      field_fills_.push_back(fill_value(field_vars_.back()));
+    }
     read_globals();
   }
 
@@ -265,6 +279,7 @@ class Reader {
     double time = 0;
     long long step = 0;
     nc_check(nc_get_vara_double(id, time_var_, at, one, &time), name_ + ": cannot read time", SPHTUBE_INPUT_ERROR);
+    if (time_fill_ && time == *time_fill_) fail("time[" + std::to_string(k) + "]: never written (the fill value)");
     nc_check(nc_get_vara_longlong(id, step_var_, at, one, &step), name_ + ": cannot read step", SPHTUBE_INPUT_ERROR);
     char* info = nullptr;
     nc_check(nc_get_vara_string(id, info_var_, at, one, &info), name_ + ": cannot read run_info", SPHTUBE_INPUT_ERROR);
@@ -295,9 +310,11 @@ class Reader {
       const std::string name = specs_[c].name;
       nc_check(nc_get_vara_double(id, field_vars_[c], at, one, columns_[c].data()),
                name_ + ": cannot read '" + name + "' of snapshot " + std::to_string(k), SPHTUBE_INPUT_ERROR);
-      for (std::size_t i = 0; i < particles_; ++i)
-        if (const auto problem = field_value_problem(specs_[c], columns_[c][i]))
-          fail(name + "[" + std::to_string(k) + "," + std::to_string(i) + "]: " + *problem);
+      for (std::size_t i = 0; i < particles_; ++i) {
+        const auto where = [&] { return name + "[" + std::to_string(k) + "," + std::to_string(i) + "]: "; };
+        if (field_fills_[c] && columns_[c][i] == *field_fills_[c]) fail(where() + "never written (the fill value)");
+        if (const auto problem = field_value_problem(specs_[c], columns_[c][i])) fail(where() + *problem);
+      }
     }
 
     meta_.clear();
@@ -347,6 +364,16 @@ class Reader {
     return var;
   }
 
+  // The value that marks a double never written, none if the variable has
+  // fill mode off.
+  std::optional<double> fill_value(int var) const {
+    int no_fill = 0;
+    double fill = 0;
+    nc_check(nc_inq_var_fill(file_.id(), var, &no_fill, &fill), name_ + ": cannot read a fill value",
+             SPHTUBE_INPUT_ERROR);
+    return no_fill ? std::nullopt : std::optional<double>(fill);
+  }
+
   // source, history, then the other text attributes (the scene) in file order.
   void read_globals() {
     add_global("source", text_attribute(NC_GLOBAL, "source"));
@@ -379,6 +406,8 @@ class Reader {
   std::size_t snapshots_ = 0, particles_ = 0, index_ = 0;
   int time_dim_ = -1, particle_dim_ = -1, time_var_ = -1, step_var_ = -1, info_var_ = -1;
   std::vector<int> field_vars_;
+  std::optional<double> time_fill_;
+  std::vector<std::optional<double>> field_fills_;
   std::vector<std::string> global_keys_, global_values_;
   // The storage the last snapshot handed out points into.
   std::vector<std::string> keys_, values_;

@@ -76,6 +76,8 @@ inline std::optional<std::string> field_value_problem(const sphtube_field_spec& 
   if (!std::isfinite(value)) return "'" + format_double(value) + "' is not finite";
   if ((spec.flags & SPHTUBE_FIELD_POSITIVE) && !(value > 0.0))
     return std::string(spec.name) + " must be > 0, got " + format_double(value);
+  if ((spec.flags & SPHTUBE_FIELD_NON_NEGATIVE) && !(value >= 0.0))
+    return std::string(spec.name) + " must be >= 0, got " + format_double(value);
   return std::nullopt;
 }
 

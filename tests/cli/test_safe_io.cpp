@@ -251,3 +251,119 @@ TEST_CASE("riemann refuses states whose solution a double cannot hold", "[cli][s
     CHECK(r.out.empty());
   }
 }
+
+namespace {
+
+// text with the line `number` (from 1) replaced by `line`.
+std::string with_line(const std::string& text, std::size_t number, const std::string& line) {
+  std::size_t start = 0;
+  for (std::size_t k = 1; k < number; ++k) start = text.find('\n', start) + 1;
+  const std::size_t end = text.find('\n', start);
+  return text.substr(0, start) + line + text.substr(end);
+}
+
+std::string line_of(const std::string& text, std::size_t number) {
+  std::size_t start = 0;
+  for (std::size_t k = 1; k < number; ++k) start = text.find('\n', start) + 1;
+  return text.substr(start, text.find('\n', start) - start);
+}
+
+// The row with field `column` (from 0) set to value.
+// A snapshot whose metadata declares `count` particles.
+std::string edited_count(const std::string& text, const std::string& count = "1") {
+  const std::string from = "# particles = ";
+  const std::size_t at = text.find(from) + from.size();
+  return text.substr(0, at) + count + text.substr(text.find('\n', at));
+}
+
+std::string with_field(const std::string& row, std::size_t column, const std::string& value) {
+  std::string out;
+  std::size_t k = 0;
+  for (const auto field : sphtube::split(row, ',')) {
+    out += (k ? "," : "") + (k == column ? value : std::string(field));
+    ++k;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("every reader refuses negative u and p, rows the scene does not have, and unsorted x", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 40 --no-history > good.csv").status == 0);
+  const std::string good = Scratch::read(s.path("good.csv"));
+  const std::size_t header = static_cast<std::size_t>(
+      std::count(good.begin(), good.begin() + static_cast<long>(good.find("x,v,m,h,rho,u,p,cs\n")), '\n')) + 1;
+  const std::string row = std::to_string(header + 1);
+  struct Case {
+    const char* name;
+    std::string text;
+    std::string message;  // after "bad.csv:"
+  };
+  const std::string swapped = with_line(with_line(good, header + 6, line_of(good, header + 7)), header + 7,
+                                        line_of(good, header + 6));
+  const std::string one_row = good.substr(0, good.find('\n', good.find("x,v,m,h,rho,u,p,cs\n") + 20) + 1);
+  const std::vector<Case> cases = {
+      {"negative u", with_line(good, header + 1, with_field(line_of(good, header + 1), 5, "-1")),
+       row + ":6: u must be >= 0, got -1"},
+      {"negative p", with_line(good, header + 1, with_field(line_of(good, header + 1), 6, "-0.5")),
+       row + ":7: p must be >= 0, got -0.5"},
+      {"unsorted", swapped, std::to_string(header + 7) + ": particles are not sorted by x"},
+      {"one row of 40", edited_count(one_row), std::to_string(header) +
+                                                   ": 1 particle rows, but the scene's particles.n is 40"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.name);
+    s.write("bad.csv", c.text);
+    for (const std::string command : {"compare bad.csv", "convert bad.csv -o out.csv", "plot-data bad.csv",
+                                      "run bad.csv -o out.csv"}) {
+      INFO(command);
+      const auto r = s.sh("SPHTUBE " + command);
+      CHECK(r.status == 1);
+      const std::string name = command.substr(0, command.find(' '));
+      CHECK(r.err.rfind("sphtube " + name + ": error: bad.csv:" + c.message, 0) == 0);
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+      CHECK_FALSE(s.exists("out.csv"));
+    }
+  }
+}
+
+TEST_CASE("a count in the metadata is not allocated before the rows are there", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 40 --no-history > good.csv").status == 0);
+  s.write("big.csv", edited_count(Scratch::read(s.path("good.csv")), "100000000"));
+  // 8 columns of 10^8 doubles are 6.4 GB; 2 GB of address space is plenty
+  // for the reader that grows with the rows.
+  const auto r = s.sh("ulimit -v 2000000; SPHTUBE compare big.csv");
+  CHECK(r.status == 1);
+  CHECK(contains(r.err, "big.csv:"));
+  CHECK(contains(r.err, "truncated stream: 40 of 100000000 particle rows"));
+}
+
+TEST_CASE("the netCDF reader refuses fill values, negative p, and dimensions the file cannot hold", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 20 --no-history -o good.nc && ncdump good.nc > good.cdl").status == 0);
+  struct Case {
+    const char* name;
+    std::string make;     // shell commands making bad.nc from good.cdl
+    std::string message;  // after "bad.nc: "
+  };
+  // In CDL, '_' is the fill value: a value never written.
+  const std::vector<Case> cases = {
+      {"fill value", "sed '/^ u =/,/;/s/^  [^,]*,/  _,/' good.cdl", "u[0,0]: never written (the fill value)"},
+      {"negative p", "sed '/^ p =/,/;/s/^  [^,]*,/  -1,/' good.cdl", "p[0,0]: p must be >= 0, got -1"},
+      // 10^8 particles declared, no field written: a 50 kB file.
+      {"declared dimensions", "sed -e 's/particle = 20 ;/particle = 100000000 ;/' -e '/^ x =/,/^}/{/^}/!d}' good.cdl",
+       "declares 1 snapshots of 100000000 particles, more than a file of"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.name);
+    REQUIRE(s.sh(c.make + " | ncgen -4 -o bad.nc").status == 0);
+    // 2 GB of address space: the 6.4 GB of zeros a reader that trusted the
+    // dimensions would allocate fail at once instead of filling the machine.
+    const auto r = s.sh("ulimit -v 2000000; SPHTUBE compare bad.nc");
+    CHECK(r.status == 1);
+    CHECK(r.err.rfind("sphtube compare: error: bad.nc: " + c.message, 0) == 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+}

@@ -83,6 +83,9 @@ typedef struct sphtube_snapshot {
 /* Field requirements the reader enforces where it knows the place of each
  * value (line and column, or the index). Every value must be finite. */
 #define SPHTUBE_FIELD_POSITIVE 1u
+/* >= 0 (u and p). A plugin built before this flag ignores it; the host
+ * checks it again, naming the particle. */
+#define SPHTUBE_FIELD_NON_NEGATIVE 2u
 
 typedef struct sphtube_field_spec {
   const char* name;
