@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "sphtube/error.hpp"
@@ -91,6 +92,39 @@ class StopOnSignals {
 // a typo in DT, and would hold the run building it.
 constexpr long kMaxOutputs = 100'000;
 
+// FILE.checkpoint.EXT beside FILE.EXT: the extension stays last, so the
+// checkpoint has the output's format.
+std::string checkpoint_path(const std::string& output) {
+  const auto slash = output.rfind('/');
+  const auto dot = output.rfind('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot == slash + 1)
+    return output + ".checkpoint";
+  return output.substr(0, dot) + ".checkpoint" + output.substr(dot);
+}
+
+// run --checkpoint-every: a whole snapshot of the latest state, replaced
+// (by rename, so always whole) every interval of simulated time, for a run
+// that is killed outright (SIGKILL, a lost machine) to restart from.
+class Checkpoint {
+ public:
+  Checkpoint(std::string path, double interval, double t_start)
+      : path_(std::move(path)), interval_(interval), t_start_(t_start), next_(t_start + interval) {}
+  bool due(double t) const { return t >= next_; }
+  void write(const Snapshot& snapshot, const WriteOptions& options) {
+    auto writer = open_snapshot_writer(path_, options);
+    writer->write(snapshot);
+    writer->commit();
+    // The next multiple of the interval after this time, computed afresh so
+    // that no sum of small intervals stalls on a large time.
+    next_ = t_start_ + (std::floor((snapshot.time - t_start_) / interval_) + 1.0) * interval_;
+  }
+  void remove() const { std::remove(path_.c_str()); }
+
+ private:
+  std::string path_;
+  double interval_, t_start_, next_;
+};
+
 // A process stopped by signal N exits 128 + N (bash(1), EXIT STATUS).
 constexpr int kExitSignalBase = 128;
 
@@ -106,6 +140,9 @@ int cmd_run(const Context& ctx, const Args& args) {
        "override a key of the snapshot's scene, e.g. --set viscosity.alpha=0.5 (repeatable)")
       ("threads", po::value<int>()->default_value(1),
        "threads for the run's particle loops (results differ from one thread's in the last bits)")
+      ("checkpoint-every", po::value<double>(),
+       "keep the latest state every DT of simulated time in a snapshot beside -o FILE (FILE.checkpoint.EXT), "
+       "removed when the run ends")
       ("help,h", "print this help and exit");
   add_output_options(options);
   add_selection_options(options);
@@ -114,7 +151,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   const auto vm = parse_options(args, options, positional);
   if (vm.count("help")) {
     print_help("sphtube run [FILE|-] [--t-end T] [--every DT] [--set section.key=value ...] [--threads N]\n"
-               "       [-o FILE|-] [--format NAME] [--snapshot K | --time T]",
+               "       [-o FILE|-] [--checkpoint-every DT] [--format NAME] [--snapshot K | --time T]",
                "Reads a snapshot (the last of a stream, or the one chosen), evolves it with the scheme of its\n"
                "scene to the end time and writes the final snapshot, and one every DT if asked. The output\n"
                "metadata records steps, wall_seconds, ns_per_particle_step and the relative energy and momentum drift. If the\n"
@@ -149,13 +186,24 @@ int cmd_run(const Context& ctx, const Args& args) {
     throw UsageError(std::string(vm.count("every") ? "--every" : "the scene's output.every") + " " +
                      format_double(every) + " asks for more than " + std::to_string(kMaxOutputs) +
                      " snapshots before t = " + format_double(t_end));
+  const std::string output = vm["output"].as<std::string>();
+  std::optional<Checkpoint> checkpoint;
+  if (vm.count("checkpoint-every")) {
+    const double interval = vm["checkpoint-every"].as<double>();
+    if (!(interval > 0.0)) throw UsageError("--checkpoint-every must be > 0");
+    if (output == "-") throw UsageError("--checkpoint-every needs an output file (-o FILE) to keep it beside");
+    if ((t_end - snapshot.time) / interval > static_cast<double>(kMaxOutputs))
+      throw UsageError("--checkpoint-every " + format_double(interval) + " asks for more than " +
+                       std::to_string(kMaxOutputs) + " checkpoints before t = " + format_double(t_end));
+    checkpoint.emplace(checkpoint_path(output), interval, snapshot.time);
+  }
   if (vm.count("t-end")) snapshot.scene.set("scene.t_end", format_double(t_end));
   add_history(snapshot, ctx, vm);
   snapshot.source = std::string("sphtube ") + version();
   snapshot.info.clear();
 
   const StopOnSignals stop_on_signals;
-  auto writer = open_snapshot_writer(vm["output"].as<std::string>(), write_options(vm));
+  auto writer = open_snapshot_writer(output, write_options(vm));
   auto sim = make_simulation(snapshot.scene, snapshot.particles, snapshot.time, snapshot.step, threads);
   const auto start = std::chrono::steady_clock::now();
   const long first_step = snapshot.step;
@@ -163,7 +211,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   // Mass, momentum and energy depend only on m, v and u, which the density
   // pass does not change: the input's totals are the run's initial totals.
   const Totals initial = totals_of(snapshot.particles);
-  auto emit = [&](const ParticleState& state, double time, long step, const char* status) {
+  auto snapshot_of = [&](const ParticleState& state, double time, long step, const char* status) {
     Snapshot out = snapshot;
     out.particles = state;
     out.time = time;
@@ -184,7 +232,15 @@ int cmd_run(const Context& ctx, const Args& args) {
     out.set_info("momentum_drift", format_double(p_scale > 0 ? p_drift / p_scale : 0.0));
     out.set_info("boundary_impulse", format_double(sim->boundary_impulse()));
     out.set_info("mass_drift", format_double((now.mass - initial.mass) / initial.mass));
-    writer->write(out);
+    return out;
+  };
+  auto emit = [&](const ParticleState& state, double time, long step, const char* status) {
+    writer->write(snapshot_of(state, time, step, status));
+  };
+  // The output is whole once committed: the checkpoint has done its job.
+  auto commit = [&] {
+    writer->commit();
+    if (checkpoint) checkpoint->remove();
   };
 
   ProgressBar bar(ctx.progress || (ctx.verbosity >= 0 && isatty(STDERR_FILENO)), snapshot.time, t_end);
@@ -192,23 +248,27 @@ int cmd_run(const Context& ctx, const Args& args) {
   opts.t_end = t_end;
   opts.every = every;
   opts.on_output = [&](const ParticleState& s, double t, long step) { emit(s, t, step, "ok"); };
-  opts.on_step = [&](double t, long step) { bar.update(t, step); };
+  opts.on_step = [&](double t, long step) {
+    bar.update(t, step);
+    if (checkpoint && checkpoint->due(t))
+      checkpoint->write(snapshot_of(sim->state(), t, step, "checkpoint"), write_options(vm));
+  };
   opts.on_failure = [&](const ParticleState& s, double t, long step) {
     bar.finish();
     emit(s, t, step, "failed");
-    writer->commit();
+    commit();
   };
   opts.stop_requested = [] { return stop_signal != 0; };
   const RunReport report = run(*sim, opts);
   bar.finish();
   if (report.interrupted) {
     emit(sim->state(), sim->time(), sim->step_count(), "interrupted");
-    writer->commit();
+    commit();
     ctx.log->warn("stopped by SIG{} at t = {}, step {}: wrote the last completed step with status = interrupted",
                   sigabbrev_np(stop_signal), format_double(sim->time()), sim->step_count());
     return kExitSignalBase + stop_signal;
   }
-  writer->commit();
+  commit();
   const double e_drift = (report.final.energy - report.initial.energy) / std::abs(report.initial.energy);
   const double p_scale = std::max(report.final.abs_momentum, report.initial.abs_momentum);
   const double p_drift = report.final.momentum - report.initial.momentum - sim->boundary_impulse();

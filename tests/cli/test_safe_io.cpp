@@ -367,3 +367,30 @@ TEST_CASE("the netCDF reader refuses fill values, negative p, and dimensions the
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
 }
+
+TEST_CASE("run --checkpoint-every keeps a whole snapshot on disk while it runs", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 4000 > in.csv").status == 0);
+  const pid_t pid = start(s, "-q run in.csv -o out.csv --checkpoint-every 0.0005");
+  REQUIRE(pid > 0);
+  constexpr auto kPoll = std::chrono::milliseconds(10);
+  for (int k = 0; k < 1000 && !s.exists("out.checkpoint.csv"); ++k) std::this_thread::sleep_for(kPoll);
+  // Killed outright, the run leaves its checkpoint, whole (it is renamed
+  // into place), and nothing else that looks like an output.
+  REQUIRE(kill(pid, SIGKILL) == 0);
+  int raw = 0;
+  REQUIRE(waitpid(pid, &raw, 0) == pid);
+  CHECK(WIFSIGNALED(raw));
+  CHECK_FALSE(s.exists("out.csv"));
+  REQUIRE(s.exists("out.checkpoint.csv"));
+  CHECK(contains(Scratch::read(s.path("out.checkpoint.csv")), "# status = checkpoint\n"));
+  CHECK(s.sh("SPHTUBE compare out.checkpoint.csv --format csv").status == 0);
+  // A run that ends removes it; without a file to keep it beside, it is a
+  // usage error.
+  REQUIRE(s.sh("SPHTUBE init -n 40 | SPHTUBE -q run --checkpoint-every 0.01 -o done.csv").status == 0);
+  CHECK(s.exists("done.csv"));
+  CHECK_FALSE(s.exists("done.checkpoint.csv"));
+  const auto r = s.sh("SPHTUBE init -n 40 | SPHTUBE run --checkpoint-every 0.01");
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "--checkpoint-every needs an output file"));
+}
