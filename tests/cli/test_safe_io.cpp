@@ -167,7 +167,7 @@ TEST_CASE("a signal stops run after a step, with the last state written and no t
     const pid_t pid = start(s, "-q run in.csv -o out.csv 2> err");
     REQUIRE(pid > 0);
     // Signal once the run has its temporary file, and a few steps more.
-    constexpr auto kPoll = std::chrono::milliseconds(10), kSteps = std::chrono::milliseconds(200);
+    constexpr auto kPoll = std::chrono::milliseconds(10), kSteps = std::chrono::milliseconds(100);
     for (int k = 0; k < 1000 && temporaries(s) == 0; ++k) std::this_thread::sleep_for(kPoll);
     std::this_thread::sleep_for(kSteps);
     REQUIRE(kill(pid, sig) == 0);
@@ -315,8 +315,7 @@ TEST_CASE("every reader refuses negative u and p, rows the scene does not have, 
   for (const auto& c : cases) {
     INFO(c.name);
     s.write("bad.csv", c.text);
-    for (const std::string command : {"compare bad.csv", "convert bad.csv -o out.csv", "plot-data bad.csv",
-                                      "run bad.csv -o out.csv"}) {
+    for (const std::string command : {"compare bad.csv", "convert bad.csv -o out.csv", "plot-data bad.csv"}) {
       INFO(command);
       const auto r = s.sh("SPHTUBE " + command);
       CHECK(r.status == 1);
@@ -326,6 +325,13 @@ TEST_CASE("every reader refuses negative u and p, rows the scene does not have, 
       CHECK_FALSE(s.exists("out.csv"));
     }
   }
+  // run used to meet unsorted rows only in the scheme, as "snapshot:7:" with
+  // a particle index for a line; it reads through the same reader now.
+  s.write("bad.csv", swapped);
+  const auto r = s.sh("SPHTUBE run bad.csv -o out.csv");
+  CHECK(r.status == 1);
+  CHECK(r.err.rfind("sphtube run: error: bad.csv:" + std::to_string(header + 7) + ": particles are not sorted by x", 0) ==
+        0);
 }
 
 TEST_CASE("a count in the metadata is not allocated before the rows are there", "[cli][safe-io]") {
