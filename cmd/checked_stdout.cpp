@@ -42,8 +42,10 @@ void check_stdout_writes() {
   // glibc's stdout is an assignable variable (The GNU C Library manual,
   // "Standard Streams"); std::cout is rebound to it below.
   stdout = stream;
-  static __gnu_cxx::stdio_sync_filebuf<char> buffer(stream);
-  std::cout.rdbuf(&buffer);
+  // Never destroyed: std::cout is flushed at exit after every static object
+  // of main's making is gone.
+  static auto* const buffer = new __gnu_cxx::stdio_sync_filebuf<char>(stream);
+  std::cout.rdbuf(buffer);
 }
 
 std::string stdout_problem() {
