@@ -31,6 +31,7 @@ namespace {
 // pixels per panel, so 1001 points draw the waves as sharp as the pixels.
 constexpr long kExactPointsDefault = 1001;
 constexpr long kExactPointsMinimum = 2;
+constexpr long kExactPointsMaximum = 10'000'000;  // as riemann --points: 0.6 GB per snapshot
 
 // --size defaults: pixels for png and svg, inches for pdfcairo.
 struct FigureSize {
@@ -132,7 +133,7 @@ void read_input(const std::string& path, Inputs& inputs) {
     // A copy of stdin in a file, so the snapshot readers (which take a path,
     // and may be plugins) read it as any other file, after the kind was
     // sniffed; never committed, it is removed on the way out.
-    TempFile copy((std::filesystem::temp_directory_path() / "sphtube-plot-data").string());
+    TempFile copy = TempFile::scratch((std::filesystem::temp_directory_path() / "sphtube-plot-data").string());
     copy.write_all(text);
     try {
       return append(inputs.snapshots, read_all_snapshots(copy.path()));
@@ -503,8 +504,7 @@ int cmd_plot_data(const Context& ctx, const Args& args) {
   script.command_line = ctx.command_line;
   script.terminal = parse_terminal(vm["terminal"].as<std::string>());
   if (vm.count("size")) script.size = parse_size(vm["size"].as<std::string>(), script.terminal);
-  const long points = vm["points"].as<long>();
-  if (points < kExactPointsMinimum) throw UsageError("--points must be at least 2");
+  const long points = bounded_option(vm, "points", kExactPointsMinimum, kExactPointsMaximum);
   const auto paths = vm.count("input") ? vm["input"].as<std::vector<std::string>>() : std::vector<std::string>{"-"};
   if (std::count(paths.begin(), paths.end(), "-") > 1) throw UsageError("stdin ('-') can be read only once");
 
@@ -523,7 +523,7 @@ int cmd_plot_data(const Context& ctx, const Args& args) {
     ctx.log->debug("{} snapshots", data.size());
   }
   std::cout << out << std::flush;
-  return std::cout ? 0 : 1;
+  return 0;  // main checks that stdout took it all
 }
 
 }  // namespace sphtube::cli

@@ -2,10 +2,14 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "sphtube/error.hpp"
@@ -49,6 +53,81 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_{};
 };
 
+// The signal that asked the run to stop, 0 if none: all a handler may do
+// is set a flag, which the driver reads between steps.
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void request_stop(int signal) { stop_signal = signal; }
+
+// SIGINT, SIGTERM and SIGHUP finish the current step instead of killing the
+// run, so it can write the last completed state and remove its temporary
+// file; a second one kills as before (SA_RESETHAND), for a run stuck in a
+// write. SA_RESTART keeps a signal from failing a write with EINTR. A
+// signal ignored when sphtube started (nohup, a shell's background job)
+// stays ignored.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    action.sa_flags = SA_RESTART | SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    for (std::size_t k = 0; k < kSignals.size(); ++k) {
+      sigaction(kSignals[k], nullptr, &previous_[k]);
+      if (previous_[k].sa_handler != SIG_IGN) sigaction(kSignals[k], &action, nullptr);
+    }
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+  ~StopOnSignals() {
+    for (std::size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &previous_[k], nullptr);
+  }
+
+ private:
+  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
+  std::array<struct sigaction, kSignals.size()> previous_{};
+};
+
+// Snapshots one run may write with --every: a longer list of output times is
+// a typo in DT, and would hold the run building it.
+constexpr long kMaxOutputs = 100'000;
+
+// FILE.checkpoint.EXT beside FILE.EXT: the extension stays last, so the
+// checkpoint has the output's format.
+std::string checkpoint_path(const std::string& output) {
+  const auto slash = output.rfind('/');
+  const auto dot = output.rfind('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot == slash + 1)
+    return output + ".checkpoint";
+  return output.substr(0, dot) + ".checkpoint" + output.substr(dot);
+}
+
+// run --checkpoint-every: a whole snapshot of the latest state, replaced
+// (by rename, so always whole) every interval of simulated time, for a run
+// that is killed outright (SIGKILL, a lost machine) to restart from.
+class Checkpoint {
+ public:
+  Checkpoint(std::string path, double interval, double t_start)
+      : path_(std::move(path)), interval_(interval), t_start_(t_start), next_(t_start + interval) {}
+  bool due(double t) const { return t >= next_; }
+  void write(const Snapshot& snapshot, const WriteOptions& options) {
+    auto writer = open_snapshot_writer(path_, options);
+    writer->write(snapshot);
+    writer->commit();
+    // The next multiple of the interval after this time, computed afresh so
+    // that no sum of small intervals stalls on a large time.
+    next_ = t_start_ + (std::floor((snapshot.time - t_start_) / interval_) + 1.0) * interval_;
+  }
+  void remove() const { std::remove(path_.c_str()); }
+
+ private:
+  std::string path_;
+  double interval_, t_start_, next_;
+};
+
+// A process stopped by signal N exits 128 + N (bash(1), EXIT STATUS).
+constexpr int kExitSignalBase = 128;
+
 }  // namespace
 
 int cmd_run(const Context& ctx, const Args& args) {
@@ -61,6 +140,9 @@ int cmd_run(const Context& ctx, const Args& args) {
        "override a key of the snapshot's scene, e.g. --set viscosity.alpha=0.5 (repeatable)")
       ("threads", po::value<int>()->default_value(1),
        "threads for the run's particle loops (results differ from one thread's in the last bits)")
+      ("checkpoint-every", po::value<double>(),
+       "keep the latest state every DT of simulated time in a snapshot beside -o FILE (FILE.checkpoint.EXT), "
+       "removed when the run ends")
       ("help,h", "print this help and exit");
   add_output_options(options);
   add_selection_options(options);
@@ -69,7 +151,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   const auto vm = parse_options(args, options, positional);
   if (vm.count("help")) {
     print_help("sphtube run [FILE|-] [--t-end T] [--every DT] [--set section.key=value ...] [--threads N]\n"
-               "       [-o FILE|-] [--format NAME] [--snapshot K | --time T]",
+               "       [-o FILE|-] [--checkpoint-every DT] [--format NAME] [--snapshot K | --time T]",
                "Reads a snapshot (the last of a stream, or the one chosen), evolves it with the scheme of its\n"
                "scene to the end time and writes the final snapshot, and one every DT if asked. The output\n"
                "metadata records steps, wall_seconds, ns_per_particle_step and the relative energy and momentum drift. If the\n"
@@ -78,14 +160,19 @@ int cmd_run(const Context& ctx, const Args& args) {
                options);
     return 0;
   }
-  const int threads = vm["threads"].as<int>();
-  if (threads < 1) throw UsageError("--threads must be at least 1");
+  const int threads = static_cast<int>(bounded_option(vm, "threads", 1, kMaxThreads));
   const std::string input = vm["input"].as<std::string>();
   Snapshot snapshot = read_snapshot(input, selection_of(vm));
   if (vm.count("set"))
     for (const auto& assignment : vm["set"].as<std::vector<std::string>>()) {
       const auto key_value = split_once(assignment, "=");
       if (!key_value) throw UsageError("--set '" + assignment + "': expected section.key=value");
+      // The particles were placed by init: such a key would only make the
+      // metadata (and compare's exact solution) disagree with them.
+      if (is_initial_condition_key(std::string(key_value->first)))
+        throw UsageError("--set '" + assignment + "': " + std::string(key_value->first) +
+                         " sets the initial particles, which run does not place; use 'sphtube init --set " +
+                         assignment + "'");
       snapshot.scene.set(std::string(key_value->first), std::string(key_value->second));
     }
   const SceneParams& params = snapshot.scene.params();
@@ -95,12 +182,28 @@ int cmd_run(const Context& ctx, const Args& args) {
     throw UsageError("the end time " + format_double(t_end) + " is not after the snapshot's time " +
                      format_double(snapshot.time));
   if (every < 0.0) throw UsageError("--every must be >= 0");
+  if (every > 0.0 && (t_end - snapshot.time) / every > static_cast<double>(kMaxOutputs))
+    throw UsageError(std::string(vm.count("every") ? "--every" : "the scene's output.every") + " " +
+                     format_double(every) + " asks for more than " + std::to_string(kMaxOutputs) +
+                     " snapshots before t = " + format_double(t_end));
+  const std::string output = vm["output"].as<std::string>();
+  std::optional<Checkpoint> checkpoint;
+  if (vm.count("checkpoint-every")) {
+    const double interval = vm["checkpoint-every"].as<double>();
+    if (!(interval > 0.0)) throw UsageError("--checkpoint-every must be > 0");
+    if (output == "-") throw UsageError("--checkpoint-every needs an output file (-o FILE) to keep it beside");
+    if ((t_end - snapshot.time) / interval > static_cast<double>(kMaxOutputs))
+      throw UsageError("--checkpoint-every " + format_double(interval) + " asks for more than " +
+                       std::to_string(kMaxOutputs) + " checkpoints before t = " + format_double(t_end));
+    checkpoint.emplace(checkpoint_path(output), interval, snapshot.time);
+  }
   if (vm.count("t-end")) snapshot.scene.set("scene.t_end", format_double(t_end));
   add_history(snapshot, ctx, vm);
   snapshot.source = std::string("sphtube ") + version();
   snapshot.info.clear();
 
-  auto writer = open_snapshot_writer(vm["output"].as<std::string>(), write_options(vm));
+  const StopOnSignals stop_on_signals;
+  auto writer = open_snapshot_writer(output, write_options(vm));
   auto sim = make_simulation(snapshot.scene, snapshot.particles, snapshot.time, snapshot.step, threads);
   const auto start = std::chrono::steady_clock::now();
   const long first_step = snapshot.step;
@@ -108,7 +211,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   // Mass, momentum and energy depend only on m, v and u, which the density
   // pass does not change: the input's totals are the run's initial totals.
   const Totals initial = totals_of(snapshot.particles);
-  auto emit = [&](const ParticleState& state, double time, long step, const char* status) {
+  auto snapshot_of = [&](const ParticleState& state, double time, long step, const char* status) {
     Snapshot out = snapshot;
     out.particles = state;
     out.time = time;
@@ -129,7 +232,15 @@ int cmd_run(const Context& ctx, const Args& args) {
     out.set_info("momentum_drift", format_double(p_scale > 0 ? p_drift / p_scale : 0.0));
     out.set_info("boundary_impulse", format_double(sim->boundary_impulse()));
     out.set_info("mass_drift", format_double((now.mass - initial.mass) / initial.mass));
-    writer->write(out);
+    return out;
+  };
+  auto emit = [&](const ParticleState& state, double time, long step, const char* status) {
+    writer->write(snapshot_of(state, time, step, status));
+  };
+  // The output is whole once committed: the checkpoint has done its job.
+  auto commit = [&] {
+    writer->commit();
+    if (checkpoint) checkpoint->remove();
   };
 
   ProgressBar bar(ctx.progress || (ctx.verbosity >= 0 && isatty(STDERR_FILENO)), snapshot.time, t_end);
@@ -137,15 +248,27 @@ int cmd_run(const Context& ctx, const Args& args) {
   opts.t_end = t_end;
   opts.every = every;
   opts.on_output = [&](const ParticleState& s, double t, long step) { emit(s, t, step, "ok"); };
-  opts.on_step = [&](double t, long step) { bar.update(t, step); };
+  opts.on_step = [&](double t, long step) {
+    bar.update(t, step);
+    if (checkpoint && checkpoint->due(t))
+      checkpoint->write(snapshot_of(sim->state(), t, step, "checkpoint"), write_options(vm));
+  };
   opts.on_failure = [&](const ParticleState& s, double t, long step) {
     bar.finish();
     emit(s, t, step, "failed");
-    writer->commit();
+    commit();
   };
+  opts.stop_requested = [] { return stop_signal != 0; };
   const RunReport report = run(*sim, opts);
   bar.finish();
-  writer->commit();
+  if (report.interrupted) {
+    emit(sim->state(), sim->time(), sim->step_count(), "interrupted");
+    commit();
+    ctx.log->warn("stopped by SIG{} at t = {}, step {}: wrote the last completed step with status = interrupted",
+                  sigabbrev_np(stop_signal), format_double(sim->time()), sim->step_count());
+    return kExitSignalBase + stop_signal;
+  }
+  commit();
   const double e_drift = (report.final.energy - report.initial.energy) / std::abs(report.initial.energy);
   const double p_scale = std::max(report.final.abs_momentum, report.initial.abs_momentum);
   const double p_drift = report.final.momentum - report.initial.momentum - sim->boundary_impulse();

@@ -24,6 +24,11 @@ namespace {
 constexpr const char* kMagic = "sphtube-snapshot";
 constexpr const char* kFormatVersion = "1";  // of the CSV layout, on its first line
 constexpr std::size_t kMaxParticles = 1'000'000'000'000;  // a count beyond this is a typo, not a run
+// Rows reserved ahead of reading them: the columns grow with the rows the
+// stream really has, never with the count its metadata claims (a 10 kB file
+// that says 10^8 particles must not zero-fill gigabytes before it is found
+// short).
+constexpr std::size_t kRowsReserved = 1 << 16;
 
 std::string render(const sphtube_snapshot& s) {
   std::string out;
@@ -60,7 +65,8 @@ class Writer {
     const std::string text = (count_ ? "\n\n" : "") + render(snapshot);
     std::FILE* out = file_ ? file_ : stdout;
     if (std::fwrite(text.data(), 1, text.size(), out) != text.size() || std::fflush(out) != 0)
-      fail_io("cannot write '" + (path_ == "-" ? std::string("<stdout>") : path_) + "': " + std::strerror(errno));
+      fail_io((path_ == "-" ? std::string("cannot write <stdout>") : "cannot write '" + path_ + "'") + ": " +
+              std::strerror(errno));
     ++count_;
   }
   void commit() {
@@ -68,7 +74,9 @@ class Writer {
       if (std::fflush(stdout) != 0) fail_io(std::string("cannot write <stdout>: ") + std::strerror(errno));
       return;
     }
-    const bool ok = std::fflush(file_) == 0 && fsync(fileno(file_)) == 0;
+    // A device or FIFO written directly cannot be fsync'ed (EINVAL), and
+    // there is no rename for the data to be on disk before.
+    const bool ok = std::fflush(file_) == 0 && (!temp_->renames() || fsync(fileno(file_)) == 0);
     const int close_status = std::fclose(file_);
     file_ = nullptr;
     if (!ok || close_status != 0) fail_io("cannot write '" + path_ + "': " + std::strerror(errno));
@@ -133,7 +141,8 @@ class Reader {
 
     // Header: the requested columns, in any order; no unknown or repeated ones.
     const CsvHeader header(line, spec_names_);
-    columns_.assign(specs_.size(), std::vector<double>(*count));
+    columns_.assign(specs_.size(), {});
+    for (auto& column : columns_) column.reserve(std::min(*count, kRowsReserved));
     std::vector<double> row(header.size());
     for (std::size_t i = 0; i < *count; ++i) {
       if (!read_line(line) || line.empty())
@@ -142,7 +151,7 @@ class Reader {
       for (std::size_t r = 0; r < specs_.size(); ++r) {
         const auto column = header.column(r);
         if (const auto problem = field_value_problem(specs_[r], row[column])) fail_at(column + 1, *problem);
-        columns_[r][i] = row[column];
+        columns_[r].push_back(row[column]);
       }
     }
     // After the rows: the end of the stream or a blank separator.
