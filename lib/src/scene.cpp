@@ -10,6 +10,7 @@
 #include "sphtube/ini.hpp"
 #include "sphtube/kernel.hpp"
 #include "sphtube/riemann.hpp"
+#include "sphtube/text.hpp"
 
 namespace sphtube {
 namespace {
@@ -183,6 +184,13 @@ void size_domain(SceneParams& p, const std::string& where) {
   if (auto_right) p.xmax = p.x0 + (reach_right + q * spacing(p.right, p.left));
 }
 
+// "unknown scene key 'k'", and the nearest key when there is one near.
+std::string unknown_key(const std::string& key) {
+  std::vector<std::string_view> names;
+  for (const auto& known : scene_keys()) names.emplace_back(known.name);
+  return "unknown scene key '" + key + "'" + did_you_mean(key, names);
+}
+
 }  // namespace
 
 // Text and --set overrides both go through values_ and where_, so that
@@ -193,7 +201,7 @@ Scene Scene::parse(const std::string& text, const std::string& origin,
   scene.origin_ = origin;
   for (const auto& key : scene_keys()) scene.values_[key.name] = key.default_value;
   for (const auto& entry : parse_ini(text, origin)) {
-    if (!is_scene_key(entry.key)) throw InputError(origin, entry.line, "unknown scene key '" + entry.key + "'");
+    if (!is_scene_key(entry.key)) throw InputError(origin, entry.line, unknown_key(entry.key));
     scene.values_[entry.key] = entry.value;
     scene.where_[entry.key] = origin + ":" + std::to_string(entry.line);
   }
@@ -201,7 +209,7 @@ Scene Scene::parse(const std::string& text, const std::string& origin,
     const auto eq = assignment.find('=');
     if (eq == std::string::npos) throw ConfigError("--set '" + assignment + "': expected section.key=value");
     const std::string key = trim_blanks(assignment.substr(0, eq));
-    if (!is_scene_key(key)) throw ConfigError("--set '" + assignment + "': unknown scene key '" + key + "'");
+    if (!is_scene_key(key)) throw ConfigError("--set '" + assignment + "': " + unknown_key(key));
     scene.values_[key] = trim_blanks(assignment.substr(eq + 1));
     scene.where_[key] = "--set " + key;
   }
@@ -213,9 +221,13 @@ Scene Scene::load(const std::string& name_or_file, const std::vector<std::string
   for (const auto& builtin : builtin_scenes())
     if (name_or_file == builtin.name) return parse(builtin.ini, builtin.name, overrides);
   std::ifstream file(name_or_file);
-  if (!file)
+  if (!file) {
+    std::vector<std::string_view> names;
+    for (const auto& builtin : builtin_scenes()) names.emplace_back(builtin.name);
     throw ConfigError("no scene '" + name_or_file +
-                      "': not a built-in scene (see 'sphtube init --list') and not a readable file");
+                      "': not a built-in scene (see 'sphtube init --list') and not a readable file" +
+                      did_you_mean(name_or_file, names));
+  }
   std::ostringstream text;
   text << file.rdbuf();
   return parse(text.str(), name_or_file, overrides);
@@ -227,7 +239,7 @@ Scene Scene::from_entries(const std::vector<std::pair<std::string, std::string>>
   scene.origin_ = origin;
   for (const auto& key : scene_keys()) scene.values_[key.name] = key.default_value;
   for (const auto& [key, value] : entries) {
-    if (!is_scene_key(key)) throw ConfigError(origin + ": unknown scene key '" + key + "'");
+    if (!is_scene_key(key)) throw ConfigError(origin + ": " + unknown_key(key));
     scene.values_[key] = value;
     scene.where_[key] = origin;
   }
@@ -236,7 +248,7 @@ Scene Scene::from_entries(const std::vector<std::pair<std::string, std::string>>
 }
 
 void Scene::set(const std::string& key, const std::string& value) {
-  if (!is_scene_key(key)) throw ConfigError("unknown scene key '" + key + "'");
+  if (!is_scene_key(key)) throw ConfigError(unknown_key(key));
   const auto old = values_[key];
   values_[key] = value;
   try {
@@ -249,7 +261,7 @@ void Scene::set(const std::string& key, const std::string& value) {
 
 const std::string& Scene::get(const std::string& key) const {
   const auto it = values_.find(key);
-  if (it == values_.end()) throw ConfigError("unknown scene key '" + key + "'");
+  if (it == values_.end()) throw ConfigError(unknown_key(key));
   return it->second;
 }
 

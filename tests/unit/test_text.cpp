@@ -104,3 +104,16 @@ TEST_CASE("text: LineReader counts lines and drops a trailing carriage return", 
   CHECK(!lines.next(line));
   CHECK(!lines.failed());
 }
+
+TEST_CASE("text: edit distance and 'did you mean' for a typo, nothing for an unrelated word", "[unit]") {
+  CHECK(edit_distance("", "") == 0);
+  CHECK(edit_distance("sod", "sod") == 0);
+  CHECK(edit_distance("sodd", "sod") == 1);       // an insertion
+  CHECK(edit_distance("alpah", "alpha") == 1);    // two neighbours swapped
+  CHECK(edit_distance("kitten", "sitting") == 3);
+  const std::vector<std::string> names = {"init", "run", "compare", "convert"};
+  CHECK(did_you_mean("innit", names) == "; did you mean 'init'?");
+  CHECK(did_you_mean("comapre", names) == "; did you mean 'compare'?");
+  CHECK(did_you_mean("frobnicate", names).empty());
+  CHECK(did_you_mean("init", names).empty());  // the word itself is no suggestion
+}

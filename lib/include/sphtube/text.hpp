@@ -6,6 +6,7 @@
 // INTERFACE target sphtube_text carries it.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <istream>
@@ -162,6 +163,43 @@ inline void parse_csv_row(std::string_view line, std::vector<double>& row) {
   }
   if (c < row.size())
     throw TextError(c, "row has " + std::to_string(c) + " fields, the header " + std::to_string(row.size()));
+}
+
+// The optimal-string-alignment distance between a and b: insertions,
+// deletions, substitutions and swaps of two neighbours count one each
+// (Damerau 1964), so "alpah" is one from "alpha".
+inline std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t substitution = d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, substitution});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// "; did you mean 'x'?" for the candidate nearest word, or "" when none is
+// near: within a third of word's length (at least 1, at most 3 edits), so a
+// typo is caught and an unrelated word is not matched to something.
+template <class Names>
+std::string did_you_mean(std::string_view word, const Names& candidates) {
+  constexpr std::size_t kMostEdits = 3;
+  const std::size_t allowed = std::clamp<std::size_t>(word.size() / 3, 1, kMostEdits);
+  std::string best;
+  std::size_t best_distance = allowed + 1;
+  for (const auto& candidate : candidates) {
+    const std::string_view name(candidate);
+    const std::size_t distance = edit_distance(word, name);
+    if (distance < best_distance && name != word) {
+      best_distance = distance;
+      best = std::string(name);
+    }
+  }
+  return best.empty() ? std::string() : "; did you mean '" + best + "'?";
 }
 
 }  // namespace sphtube
