@@ -1,9 +1,14 @@
 #include "common.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <unistd.h>
 
+#include "sphtube/error.hpp"
 #include "sphtube/text.hpp"
 
 namespace sphtube::cli {
@@ -24,6 +29,8 @@ po::variables_map parse_options(const Args& args, const po::options_description&
 void print_help(const std::string& usage, const std::string& description, const po::options_description& options,
                 const std::string& epilog) {
   std::cout << "Usage: " << usage << "\n\n" << description << "\n\n" << options;
+  std::cout << "\nGlobal options, before or after the command: -v (debug lines), -q (errors only), --progress;\n"
+               "see 'sphtube --help'.\n";
   if (!epilog.empty()) std::cout << "\n" << epilog;
 }
 
@@ -34,6 +41,56 @@ std::string history_line(const Context& ctx) {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
   return std::string(stamp) + ": " + ctx.command_line;
+}
+
+Scene load_scene(const std::string& name_or_file, const std::vector<std::string>& overrides) {
+  const Scene alone = Scene::load(name_or_file);
+  if (overrides.empty()) return alone;
+  try {
+    return Scene::load(name_or_file, overrides);
+  } catch (const ConfigError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+void set_scene_key(Scene& scene, const std::string& assignment) {
+  const auto key_value = split_once(assignment, "=");
+  if (!key_value) throw UsageError("--set '" + assignment + "': expected section.key=value");
+  try {
+    scene.set(std::string(trim(key_value->first)), std::string(trim(key_value->second)));
+  } catch (const ConfigError& e) {
+    throw UsageError("--set '" + assignment + "': " + e.what());
+  }
+}
+
+std::string format_significant(double value, int digits) {
+  // Below this size fixed notation shows mostly zeros.
+  constexpr double kSmallestFixed = 1e-4;
+  char text[64];
+  if (value == 0.0 || !std::isfinite(value)) {
+    std::snprintf(text, sizeof text, "%g", value);
+  } else if (std::abs(value) < kSmallestFixed) {
+    std::snprintf(text, sizeof text, "%.*e", digits - 1, value);
+  } else {
+    const int magnitude = static_cast<int>(std::floor(std::log10(std::abs(value))));
+    std::snprintf(text, sizeof text, "%.*f", std::max(0, digits - 1 - magnitude), value);
+    // 0.200000 -> 0.2: the zeros say nothing the digits before them do not.
+    std::string shown = text;
+    if (shown.find('.') != std::string::npos) {
+      shown.erase(shown.find_last_not_of('0') + 1);
+      if (shown.back() == '.') shown.pop_back();
+    }
+    return shown;
+  }
+  return text;
+}
+
+void refuse_terminal_input(const Context& ctx, const std::string& input) {
+  if (input != "-" || !isatty(STDIN_FILENO)) return;
+  std::string pipeline = "sphtube init | sphtube run";
+  if (ctx.command != "run") pipeline += " | sphtube " + ctx.command;
+  throw UsageError("standard input is a terminal, not a snapshot: name a file or pipe one in, e.g. '" + pipeline +
+                   "'");
 }
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& option, std::size_t count) {

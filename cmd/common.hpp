@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sphtube/scene.hpp"
 #include "sphtube/snapshot.hpp"
 
 namespace spdlog {
@@ -27,7 +28,7 @@ class UsageError : public std::runtime_error {
 struct Context {
   std::string command;       // "run"
   std::string command_line;  // the whole invocation, for history
-  int verbosity = 0;         // -1 quiet, 0 default, 1 -v, 2 -vv
+  int verbosity = 0;         // -1 quiet (-q), 0 default, 1 debug (-v)
   bool progress = false;     // --progress given
   std::shared_ptr<spdlog::logger> log;
 };
@@ -39,12 +40,29 @@ using Args = std::vector<std::string>;
 po::variables_map parse_options(const Args& args, const po::options_description& options,
                                 const po::positional_options_description& positional = {});
 
-// Prints "Usage: ..." and the options to stdout.
+// Prints "Usage: ...", the options and a line on the global options to stdout.
 void print_help(const std::string& usage, const std::string& description, const po::options_description& options,
                 const std::string& epilog = "");
 
 // "<ISO-8601 UTC time>: <command line>" (NCO and samtools style).
 std::string history_line(const Context& ctx);
+
+// The scene NAME_OR_FILE with --set overrides. A scene that is bad by itself
+// is its file's error (exit 1); one that is good until the overrides are
+// applied was given a bad option value, a UsageError (exit 2).
+Scene load_scene(const std::string& name_or_file, const std::vector<std::string>& overrides);
+// scene.set(key, value) for one --set assignment, its errors UsageErrors.
+void set_scene_key(Scene& scene, const std::string& assignment);
+
+// value with about `digits` significant digits, for tables people read
+// (machine formats keep format_double's full round-trip form): 0.341, 1259,
+// 0.041828, 0.2 (no trailing zeros); exponent form only below 1e-4 in size.
+std::string format_significant(double value, int digits);
+
+// A UsageError when input is "-" and stdin is a terminal: a command reading
+// a snapshot would otherwise wait silently for one typed in (samtools
+// prints its usage in the same case).
+void refuse_terminal_input(const Context& ctx, const std::string& input);
 
 // Splits "a,b,c" into numbers; throws UsageError naming the option.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option, std::size_t count);

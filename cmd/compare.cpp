@@ -59,13 +59,28 @@ void print_run(const Snapshot& snapshot, const Comparison& result) {
   std::cout << "\n" << row << "\n";
 }
 
+// Digits people read in the table: a time or window edge to 6, a wall time
+// to 3 (it varies more than that from run to run), ns to 4.
+constexpr int kPlaceDigits = 6;
+constexpr int kWallDigits = 3;
+constexpr int kNsDigits = 4;
+
+// A run statistic to `digits` significant digits, as recorded if it is not a number.
+std::string info_shown(const Snapshot& snapshot, const char* key, int digits) {
+  const std::string text = info_of(snapshot, key);
+  const auto value = parse_double(text);
+  return value ? format_significant(*value, digits) : text;
+}
+
 void print_table(const Snapshot& snapshot, const Comparison& result, const std::string& reference) {
   std::printf("scene %s at t = %s against %s, window %s:%s\n", snapshot.scene.params().name.c_str(),
-              format_double(snapshot.time).c_str(), reference.c_str(), format_double(result.window_min).c_str(),
-              format_double(result.window_max).c_str());
+              format_significant(snapshot.time, kPlaceDigits).c_str(), reference.c_str(),
+              format_significant(result.window_min, kPlaceDigits).c_str(),
+              format_significant(result.window_max, kPlaceDigits).c_str());
   std::printf("particles %zu (%zu in the window), steps %s, wall %s s, %s ns per particle-step\n",
               snapshot.particles.size(), result.n_window, info_of(snapshot, "steps").c_str(),
-              info_of(snapshot, "wall_seconds").c_str(), info_of(snapshot, "ns_per_particle_step").c_str());
+              info_shown(snapshot, "wall_seconds", kWallDigits).c_str(),
+              info_shown(snapshot, "ns_per_particle_step", kNsDigits).c_str());
   std::printf("%-6s %12s %12s %12s\n", "field", "L1", "L2", "Linf");
   for (const auto& n : result.norms) std::printf("%-6s %12.4e %12.4e %12.4e\n", n.field.c_str(), n.l1, n.l2, n.linf);
 }
@@ -109,18 +124,22 @@ int cmd_compare(const Context& ctx, const Args& args) {
   std::optional<std::pair<double, double>> window;
   if (vm.count("window")) window = parse_window(vm["window"].as<std::string>());
 
+  refuse_terminal_input(ctx, vm["input"].as<std::string>());
   const Snapshot snapshot = read_snapshot(vm["input"].as<std::string>(), selection_of(vm));
   const auto range = window ? *window : default_window(snapshot);
   Comparison result;
-  std::string reference = "the exact solution";
+  std::string reference;
   if (vm.count("against")) {
     const Snapshot other = read_last_snapshot(vm["against"].as<std::string>());
     result = compare_to_snapshot(snapshot, other, range);
     reference = vm["against"].as<std::string>();
   } else {
     result = compare_to_exact(snapshot, range);
+    reference = result.against;
   }
 
+  ctx.log->debug("{} of {} particles in the window {}:{}, against {}", result.n_window, snapshot.particles.size(),
+                 format_double(result.window_min), format_double(result.window_max), reference);
   if (format == "csv")
     print_csv(result);
   else if (format == "run")

@@ -1,5 +1,8 @@
 // sphtube convert: a snapshot file or stream from one format to another.
+#include <spdlog/spdlog.h>
+
 #include "commands.hpp"
+#include "sphtube/numbers.hpp"
 #include "sphtube/snapshot.hpp"
 
 namespace sphtube::cli {
@@ -23,6 +26,7 @@ int cmd_convert(const Context& ctx, const Args& args) {
     return 0;
   }
   const std::string input = vm["input"].as<std::string>();
+  refuse_terminal_input(ctx, input);
   auto writer = open_snapshot_writer(vm["output"].as<std::string>(), write_options(vm));
   // One history line for the whole stream, taken once: the clock may tick
   // between snapshots, and a netCDF file has one history for all of them.
@@ -31,6 +35,7 @@ int cmd_convert(const Context& ctx, const Args& args) {
   for_each_snapshot(input, selection_of(vm), [&](Snapshot& snapshot) {
     if (!vm.count("no-history")) snapshot.history.push_back(history);
     writer->write(snapshot);
+    ctx.log->debug("copied the snapshot at t = {}, step {}", format_double(snapshot.time), snapshot.step);
   });
   writer->commit();
   return 0;

@@ -66,7 +66,7 @@ int cmd_init(const Context& ctx, const Args& args) {
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
   if (vm.count("n")) overrides.push_back("particles.n=" + std::to_string(vm["n"].as<long>()));
-  const Scene scene = Scene::load(vm["scene"].as<std::string>(), overrides);
+  const Scene scene = load_scene(vm["scene"].as<std::string>(), overrides);
   Snapshot snapshot = make_initial_snapshot(scene);
   add_history(snapshot, ctx, vm);
   auto writer = open_snapshot_writer(vm["output"].as<std::string>(), write_options(vm));

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "sphtube/error.hpp"
 #include "sphtube/numbers.hpp"
 #include "sphtube/riemann.hpp"
 #include "sphtube/scene.hpp"
@@ -56,7 +57,17 @@ int cmd_riemann(const Context&, const Args& args) {
   if (!(xmin < xmax)) throw UsageError("need --xmin < --xmax");
   if (t < 0.0) throw UsageError("--time must be >= 0");
 
-  const riemann::Solver solver(left, right, gamma);
+  // States given as options that the solver rejects are bad option values
+  // (exit 2); a scene's own states were checked when it was read.
+  const bool states_given = vm.count("left") || vm.count("right") || vm.count("gamma");
+  const riemann::Solver solver = [&] {
+    try {
+      return riemann::Solver(left, right, gamma);
+    } catch (const ConfigError& e) {
+      if (states_given) throw UsageError(e.what());
+      throw;
+    }
+  }();
   std::string out;
   if (vm.count("star")) {
     const auto& s = solver.star();

@@ -81,13 +81,10 @@ int cmd_run(const Context& ctx, const Args& args) {
   const int threads = vm["threads"].as<int>();
   if (threads < 1) throw UsageError("--threads must be at least 1");
   const std::string input = vm["input"].as<std::string>();
+  refuse_terminal_input(ctx, input);
   Snapshot snapshot = read_snapshot(input, selection_of(vm));
   if (vm.count("set"))
-    for (const auto& assignment : vm["set"].as<std::vector<std::string>>()) {
-      const auto key_value = split_once(assignment, "=");
-      if (!key_value) throw UsageError("--set '" + assignment + "': expected section.key=value");
-      snapshot.scene.set(std::string(key_value->first), std::string(key_value->second));
-    }
+    for (const auto& assignment : vm["set"].as<std::vector<std::string>>()) set_scene_key(snapshot.scene, assignment);
   const SceneParams& params = snapshot.scene.params();
   const double t_end = vm.count("t-end") ? vm["t-end"].as<double>() : params.t_end;
   const double every = vm.count("every") ? vm["every"].as<double>() : params.every;
@@ -130,6 +127,7 @@ int cmd_run(const Context& ctx, const Args& args) {
     out.set_info("boundary_impulse", format_double(sim->boundary_impulse()));
     out.set_info("mass_drift", format_double((now.mass - initial.mass) / initial.mass));
     writer->write(out);
+    ctx.log->debug("wrote the snapshot at t = {}, step {} ({})", format_double(time), step, status);
   };
 
   ProgressBar bar(ctx.progress || (ctx.verbosity >= 0 && isatty(STDERR_FILENO)), snapshot.time, t_end);

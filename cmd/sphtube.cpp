@@ -1,12 +1,15 @@
 // sphtube: one binary, one command table (git style). Global options come
-// before the subcommand: -v, -q, --progress, --version, --help.
+// before the subcommand (-v, -q, --progress, --version, --help); -v, -q and
+// --progress are also taken after it, as samtools and gmx users write them.
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "commands.hpp"
 #include "sphtube/error.hpp"
+#include "sphtube/text.hpp"
 #include "sphtube/version.hpp"
 
 namespace sphtube::cli {
@@ -42,11 +45,12 @@ void print_usage(std::ostream& out) {
     out << "  " << name << c.summary << "\n";
   }
   out << "\nGlobal options:\n"
-         "  -v, --verbose   more log output on stderr (twice for debug)\n"
+         "  -v, --verbose   also debug lines on stderr (what was read, chosen and written)\n"
          "  -q, --quiet     only errors on stderr; no progress bar\n"
          "  --progress      a progress bar even when stderr is not a terminal\n"
          "  --version       print the version and exit\n"
-         "  -h, --help      print this help and exit\n\n"
+         "  -h, --help      print this help and exit\n"
+         "-v, -q and --progress may also follow the command, up to a '--'.\n\n"
          "'sphtube CMD --help' lists a command's options; 'sphtube help CMD' shows its manual.\n"
          "Example: sphtube init --scene sod | sphtube run | sphtube compare\n";
 }
@@ -55,11 +59,35 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& name, int verbosi
   auto sink = std::make_shared<spdlog::sinks::stderr_sink_mt>();
   auto log = std::make_shared<spdlog::logger>(name, sink);
   log->set_pattern("%n: %v");
-  log->set_level(verbosity < 0   ? spdlog::level::warn
-                 : verbosity == 0 ? spdlog::level::info
-                 : verbosity == 1 ? spdlog::level::debug
-                                  : spdlog::level::trace);
+  // Two levels above the default, not three: nothing logs at trace.
+  log->set_level(verbosity < 0 ? spdlog::level::warn : verbosity == 0 ? spdlog::level::info : spdlog::level::debug);
   return log;
+}
+
+// Applies a verbosity or progress flag to ctx; false if arg is none of them.
+// "-vv" stays accepted for the scripts that used it, and means -v.
+bool take_log_flag(const std::string& arg, Context& ctx) {
+  if (arg == "-v" || arg == "--verbose" || arg == "-vv")
+    ctx.verbosity = 1;
+  else if (arg == "-q" || arg == "--quiet")
+    ctx.verbosity = -1;
+  else if (arg == "--progress")
+    ctx.progress = true;
+  else
+    return false;
+  return true;
+}
+
+// The subcommand's arguments less the log flags, which are taken into ctx;
+// a "--" ends the search (and stays, for the subcommand's parser).
+Args take_log_flags(char** first, char** last, Context& ctx) {
+  Args args;
+  bool searching = true;
+  for (char** arg = first; arg != last; ++arg) {
+    if (std::string(*arg) == "--") searching = false;
+    if (!(searching && take_log_flag(*arg, ctx))) args.emplace_back(*arg);
+  }
+  return args;
 }
 
 }  // namespace
@@ -67,19 +95,14 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& name, int verbosi
 
 int main(int argc, char** argv) {
   using namespace sphtube::cli;
+  using sphtube::did_you_mean;
   Context ctx;
   for (int i = 0; i < argc; ++i) ctx.command_line += (i ? " " : "") + std::string(i ? argv[i] : "sphtube");
   int i = 1;
   for (; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "-v" || arg == "--verbose") {
-      ++ctx.verbosity;
-    } else if (arg == "-vv") {
-      ctx.verbosity += 2;
-    } else if (arg == "-q" || arg == "--quiet") {
-      ctx.verbosity = -1;
-    } else if (arg == "--progress") {
-      ctx.progress = true;
+    if (take_log_flag(arg, ctx)) {
+      continue;
     } else if (arg == "--version") {
       std::cout << "sphtube " << sphtube::version() << "\n";
       return 0;
@@ -102,12 +125,15 @@ int main(int argc, char** argv) {
   for (const auto& c : commands())
     if (ctx.command == c.name) command = &c;
   if (!command) {
-    std::cerr << "sphtube: '" << ctx.command << "' is not a sphtube command\nTry 'sphtube --help'.\n";
+    std::vector<std::string_view> names;
+    for (const auto& c : commands()) names.emplace_back(c.name);
+    std::cerr << "sphtube: '" << ctx.command << "' is not a sphtube command" << did_you_mean(ctx.command, names)
+              << "\nTry 'sphtube --help'.\n";
     return kExitUsage;
   }
+  const Args args = take_log_flags(argv + i + 1, argv + argc, ctx);
   const std::string prefix = "sphtube " + ctx.command;
   ctx.log = make_logger(prefix, ctx.verbosity);
-  const Args args(argv + i + 1, argv + argc);
   try {
     return command->run(ctx, args);
   } catch (const UsageError& e) {

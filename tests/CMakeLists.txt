@@ -18,6 +18,7 @@ add_executable(sphtube_tests
   cli/test_cli.cpp
   cli/test_formats.cpp
   cli/test_plot_data.cpp
+  cli/test_habits.cpp
 )
 target_link_libraries(sphtube_tests PRIVATE sphtube_core Catch2::Catch2)
 target_compile_definitions(sphtube_tests PRIVATE

@@ -152,13 +152,18 @@ Comparison compare_to_exact(const Snapshot& snapshot, std::pair<double, double> 
   const SceneParams& p = snapshot.scene.params();
   if (is_riemann_problem(p)) {
     const riemann::Solver solver({p.left.rho, p.left.v, p.left.p}, {p.right.rho, p.right.v, p.right.p}, p.gamma);
-    return accumulate(snapshot, window, [&](double x) {
+    Comparison result = accumulate(snapshot, window, [&](double x) {
       const riemann::State st = solver.sample(x, p.x0, snapshot.time);
       return Fields{st.rho, st.v, st.p, riemann::specific_internal_energy(st, p.gamma)};
     });
+    result.against = "the exact Riemann solution";
+    return result;
   }
-  if (p.perturb.kind == PerturbKind::kAcoustic && p.perturb.region == PerturbRegion::kAll && !p.x1)
-    return compare_to_linear_wave(snapshot, window);
+  if (p.perturb.kind == PerturbKind::kAcoustic && p.perturb.region == PerturbRegion::kAll && !p.x1) {
+    Comparison result = compare_to_linear_wave(snapshot, window);
+    result.against = "the linear sound wave";
+    return result;
+  }
   if (const ReferenceSolution* ref = find_reference(p.name)) {
     if (ref->csv[0] == '\0')
       throw ConfigError("scene '" + p.name + "': its reference solution was not built in (run scripts/make-reference.sh)");
@@ -168,7 +173,9 @@ Comparison compare_to_exact(const Snapshot& snapshot, std::pair<double, double> 
     if (std::abs(snapshot.time - reference.time) > kTimeTolerance * std::max(1.0, reference.time))
       throw ConfigError("scene '" + p.name + "': the reference solution is at t = " + format_double(reference.time) +
                         ", the snapshot at t = " + format_double(snapshot.time));
-    return compare_to_snapshot(snapshot, reference, window);
+    Comparison result = compare_to_snapshot(snapshot, reference, window);
+    result.against = "the reference solution of " + p.name;
+    return result;
   }
   throw ConfigError("scene '" + p.name + "' has no exact or reference solution; compare it against a snapshot");
 }

@@ -108,9 +108,10 @@ TEST_CASE("riemann writes the sampled solution and the star state", "[cli]") {
   // Toro (2009) table 4.2, test 1 (Sod states): p* = 0.30313, u* = 0.92745
   CHECK(sphtube::parse_double(sphtube::split(row, ',')[0]).value() == Approx(0.30313).epsilon(2e-5));
   CHECK(r.out.rfind("p_star,v_star,rho_star_left,rho_star_right,", 0) == 0);
+  // A state the solver rejects is a bad option value: a usage error.
   r = s.sh("SPHTUBE riemann --left 1,0,-1");
-  CHECK(r.status == 1);
-  CHECK(r.err.find("sphtube riemann: error:") == 0);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("sphtube riemann: riemann: left pressure must be >= 0") == 0);
   r = s.sh("SPHTUBE riemann --left 1,0");
   CHECK(r.status == 2);
 }

@@ -21,6 +21,9 @@ struct Comparison {
   std::vector<FieldNorms> norms;
   std::size_t n_window = 0;
   double window_min = 0.0, window_max = 0.0;
+  // What the norms are against, for reports: "the exact Riemann solution",
+  // "the linear sound wave", "the reference solution of NAME".
+  std::string against;
 };
 
 // The scene's compare.window, or else the domain less the frozen particles,
