@@ -38,14 +38,15 @@ catch_discover_tests(sphtube_tests)
 # debian/changelog, CMake and `sphtube --version` must agree on.
 set(check_man ${CMAKE_CURRENT_SOURCE_DIR}/man/check_man.sh)
 set(man_source ${PROJECT_SOURCE_DIR}/man)
-foreach(check IN ITEMS pages options scene-keys examples)
+foreach(check IN ITEMS pages options synopsis scene-keys scenes choices examples)
   add_test(NAME man_${check} COMMAND bash ${check_man} ${check} $<TARGET_FILE:sphtube> ${man_source})
 endforeach()
 add_test(NAME man_lint COMMAND bash ${check_man} lint ${man_source})
 add_test(NAME version_agrees
          COMMAND bash ${check_man} version $<TARGET_FILE:sphtube> ${PROJECT_SOURCE_DIR}/debian/changelog
                  ${PROJECT_VERSION})
-set_tests_properties(man_pages man_options man_scene-keys man_examples man_lint version_agrees
+set_tests_properties(man_pages man_options man_synopsis man_scene-keys man_scenes man_choices man_examples man_lint
+                     version_agrees
                      PROPERTIES LABELS "cli;man")
 
 # The repository is self-contained: comments and documents cite docs/ and
@@ -53,3 +54,8 @@ set_tests_properties(man_pages man_options man_scene-keys man_examples man_lint 
 add_test(NAME docs_self_contained
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_self_contained.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_self_contained PROPERTIES LABELS "docs")
+
+# The numbers the manual pages quote are the ones the binary measures now.
+add_test(NAME man_numbers
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/man-numbers.sh --check $<TARGET_FILE:sphtube>)
+set_tests_properties(man_numbers PROPERTIES LABELS "cli;man")

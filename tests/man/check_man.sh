@@ -2,8 +2,13 @@
 # The manual pages against the binary they document (issue 4, Man pages):
 #   check_man.sh pages      BINARY MANDIR   every command in `sphtube --help` has a page
 #   check_man.sh options    BINARY MANDIR   every long option of `CMD --help` is in its page
+#   check_man.sh synopsis   BINARY MANDIR   every option of `CMD --help` is in the page's SYNOPSIS, and
+#                                           the page names no option the command lacks; sphtube(1)'s
+#                                           OPTIONS are the global options of `sphtube --help`
 #   check_man.sh scene-keys BINARY MANDIR   every scene key and its default is in sphtube-scene(5),
 #                                           and the page documents no key the binary lacks
+#   check_man.sh scenes     BINARY MANDIR   sphtube-scene(5)'s Built-in scenes are `init --list`'s
+#   check_man.sh choices    BINARY MANDIR   sphtube-run(1) names every choice of the scheme's keys
 #   check_man.sh examples   BINARY MANDIR   every EXAMPLES command runs
 #   check_man.sh lint       MANDIR          man --warnings prints nothing, lexgrog reads NAME
 #   check_man.sh version    BINARY CHANGELOG PROJECT_VERSION
@@ -52,6 +57,79 @@ check_options() {
     # Long options in the option lines of boost's listing ("  -o [ --output ] arg").
     for option in $("$binary" "$cmd" --help | grep -E '^  +-' | grep -oE -- '--[a-z0-9][a-z0-9-]*' | sort -u); do
       grep -qE -- "${option}([^a-z0-9-]|\$)" <<<"$text" || fail "$page: option $option of 'sphtube $cmd --help' is not documented"
+    done
+  done
+}
+
+# The lines of one section (.SH NAME) of a page, plain.
+section() { plain "$1" | awk -v name="$2" '/^\.SH / {on = ($0 == ".SH " name || $0 == ".SH \"" name "\""); next} on'; }
+
+# The long options of `sphtube CMD --help`'s option lines.
+help_options() { "$1" "$2" --help | grep -E '^  +-' | grep -oE -- '--[a-z0-9][a-z0-9-]*' | sort -u; }
+
+# The options of `sphtube --help`'s "Global options:" lines, long and short.
+global_options() {
+  "$1" --help | awk '/^Global options:/ {on = 1; next} on && /^$/ {exit} on' |
+    grep -oE -- '(^|[ ,])--?[a-z][a-z0-9-]*' | tr -d ' ,' | sort -u
+}
+
+check_synopsis() {
+  local binary=$1 mandir=$2 cmd option page synopsis named globals
+  globals=$(global_options "$binary")
+  for cmd in $(commands "$binary"); do
+    page=$mandir/sphtube-$cmd.1
+    [ -f "$page" ] || { fail "$page: missing"; continue; }
+    synopsis=$(section "$page" SYNOPSIS)
+    # --help is in OPTIONS, and --input is the FILE of the synopsis; an
+    # option with a short form may be shown by it ("  -o [ --output ] arg").
+    local long short
+    while read -r long short; do
+      [[ $long == --help || $long == --input ]] && continue
+      grep -qE -- "(^|[^a-z0-9-])(${long}${short:+|$short})([^a-z0-9-]|\$)" <<<"$synopsis" ||
+        fail "$page: option $long of 'sphtube $cmd --help' is not in SYNOPSIS"
+    done < <("$binary" "$cmd" --help | awk '/^  +-/ { if ($1 ~ /^--/) print $1; else print $3, $1 }')
+    named=$( (section "$page" SYNOPSIS; section "$page" OPTIONS) | grep -oE -- '(^|[^a-z0-9-])--[a-z0-9][a-z0-9-]*' |
+      grep -oE -- '--[a-z0-9-]+' | sort -u)
+    for option in $named; do
+      help_options "$binary" "$cmd" | grep -qxF -- "$option" || grep -qxF -- "$option" <<<"$globals" ||
+        fail "$page: names option $option, which 'sphtube $cmd --help' lacks"
+    done
+  done
+  # sphtube(1): the tags of its OPTIONS are the global options, both ways.
+  page=$mandir/sphtube.1
+  named=$(section "$page" OPTIONS | grep -E '^\.(B|BR|RB|TP) ' | grep -oE -- '(^|[ "(])--?[a-z][a-z0-9-]*' |
+    grep -oE -- '--?[a-z][a-z0-9-]*' | sort -u)
+  for option in $named; do
+    grep -qxF -- "$option" <<<"$globals" || fail "$page: OPTIONS names $option, which 'sphtube --help' lacks"
+  done
+  for option in $globals; do
+    grep -qxF -- "$option" <<<"$named" || fail "$page: global option $option of 'sphtube --help' is not in OPTIONS"
+  done
+}
+
+# The scene names of `init --list` and the .B entries of sphtube-scene(5)'s
+# "Built-in scenes", in the same order.
+check_scenes() {
+  local binary=$1 page=$2/sphtube-scene.5 listed documented
+  listed=$("$binary" init --list | awk '{print $1}')
+  documented=$(plain "$page" |
+    awk '/^\.SS Built-in scenes/ {on = 1; next} /^\.S[SH] / {on = 0} on && tag && /^\.B / {print $2} {tag = ($0 == ".TP")}')
+  [ -n "$listed" ] || fail "'sphtube init --list' lists no scene"
+  [ "$listed" = "$documented" ] ||
+    fail "$page: Built-in scenes differ from 'sphtube init --list':"$'\n'"$(diff <(echo "$listed") <(echo "$documented"))"
+}
+
+# Each choice of the scheme's keys, as the binary's own error message lists
+# them ("'?' is not one of a, b, c", or for the kernel "unknown kernel '?'
+# (a, b, c)"), is named in sphtube-run(1).
+check_choices() {
+  local binary=$1 page=$2/sphtube-run.1 text key choices choice
+  text=$(plain "$page")
+  for key in sph.h sph.kernel viscosity.form viscosity.switch conductivity.form domain.left; do
+    choices=$( ("$binary" init --set "$key=?" 2>&1 >/dev/null || true) | sed -n -e "s/.*is not one of //p" -e "s/.*'?' (\(.*\))\$/\1/p" | sed 's/, /\n/g')
+    [ -n "$choices" ] || { fail "no choices of $key in the message of 'sphtube init --set $key=?'"; continue; }
+    for choice in $choices; do
+      grep -qE -- "(^|[^a-z0-9-])${choice}([^a-z0-9-]|\$)" <<<"$text" || fail "$page: $key = $choice is not named"
     done
   done
 }
@@ -169,10 +247,13 @@ check_version() {
 case "$mode" in
   pages) check_pages "$@" ;;
   options) check_options "$@" ;;
+  synopsis) check_synopsis "$@" ;;
+  scenes) check_scenes "$@" ;;
+  choices) check_choices "$@" ;;
   scene-keys) check_scene_keys "$@" ;;
   examples) check_examples "$@" ;;
   lint) check_lint "$@" ;;
   version) check_version "$@" ;;
-  *) echo "usage: $0 pages|options|scene-keys|examples|lint|version ARGS" >&2; exit 2 ;;
+  *) echo "usage: $0 pages|options|synopsis|scene-keys|scenes|choices|examples|lint|version ARGS" >&2; exit 2 ;;
 esac
 [ "$failures" -eq 0 ] || { echo "$failures failure(s)" >&2; exit 1; }
