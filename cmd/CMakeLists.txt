@@ -22,3 +22,6 @@ target_compile_definitions(sphtube PRIVATE SPHTUBE_MANDIR_FROM_BINDIR="${sphtube
 install(TARGETS sphtube RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The binary cannot read or write a snapshot without the CSV plugin.
 add_dependencies(sphtube sphtube_plugin_csv)
+# bash completion, where bash-completion looks for it by the command's name.
+install(FILES sphtube.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME sphtube)

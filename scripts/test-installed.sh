@@ -60,6 +60,13 @@ fi
 clean man sphtube-run | grep -q 'sphtube-run - evolve a snapshot'
 clean sphtube help run | grep -q 'sphtube-run - evolve a snapshot'
 check "man sphtube-run and sphtube help run render the installed page"
+# The bash completion where bash-completion loads it by the command's name,
+# completing against the installed binary.
+completion=/usr/share/bash-completion/completions/sphtube
+[ -f "$completion" ]
+clean bash -c "source $completion; COMP_WORDS=(sphtube init --scene so); COMP_CWORD=3; _sphtube; printf '%s\\n' \"\${COMPREPLY[@]}\"" |
+  grep -x sod >/dev/null
+check "bash completion installed at $completion, completing scene names"
 echo "installed files:"
 dpkg -L sphtube ${netcdf:+sphtube-netcdf} | sort -u | while read -r f; do [ -z "$f" ] || [ -d "$f" ] || echo "  $f"; done
 

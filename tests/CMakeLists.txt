@@ -59,3 +59,9 @@ set_tests_properties(docs_self_contained PROPERTIES LABELS "docs")
 add_test(NAME man_numbers
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/man-numbers.sh --check $<TARGET_FILE:sphtube>)
 set_tests_properties(man_numbers PROPERTIES LABELS "cli;man")
+
+# The bash completion sourced in bash, completing lines against the binary.
+add_test(NAME completion
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion/check_completion.sh $<TARGET_FILE:sphtube>
+                 ${PROJECT_SOURCE_DIR}/cmd/sphtube.bash-completion)
+set_tests_properties(completion PROPERTIES LABELS "cli")
