@@ -67,6 +67,11 @@ completion=/usr/share/bash-completion/completions/sphtube
 clean bash -c "source $completion; COMP_WORDS=(sphtube init --scene so); COMP_CWORD=3; _sphtube; printf '%s\\n' \"\${COMPREPLY[@]}\"" |
   grep -x sod >/dev/null
 check "bash completion installed at $completion, completing scene names"
+# The example scenes, each loading from where the package puts them.
+examples=(/usr/share/doc/sphtube/examples/*.ini)
+[ -f "${examples[0]}" ]
+for example in "${examples[@]}"; do clean sphtube init --print-scene "$example" >/dev/null; done
+check "${#examples[@]} example scenes in /usr/share/doc/sphtube/examples load"
 echo "installed files:"
 dpkg -L sphtube ${netcdf:+sphtube-netcdf} | sort -u | while read -r f; do [ -z "$f" ] || [ -d "$f" ] || echo "  $f"; done
 

@@ -55,13 +55,19 @@ add_test(NAME docs_self_contained
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_self_contained.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_self_contained PROPERTIES LABELS "docs")
 
-# The numbers the manual pages quote are the ones the binary measures now.
-add_test(NAME man_numbers
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/man-numbers.sh --check $<TARGET_FILE:sphtube>)
-set_tests_properties(man_numbers PROPERTIES LABELS "cli;man")
-
 # The bash completion sourced in bash, completing lines against the binary.
 add_test(NAME completion
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion/check_completion.sh $<TARGET_FILE:sphtube>
                  ${PROJECT_SOURCE_DIR}/cmd/sphtube.bash-completion)
 set_tests_properties(completion PROPERTIES LABELS "cli")
+
+# The example scene files that the package installs run as their comments say.
+add_test(NAME docs_examples
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_examples.sh $<TARGET_FILE:sphtube>
+                 ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(docs_examples PROPERTIES LABELS "docs")
+
+# The numbers the manual pages quote are the ones the binary measures now.
+add_test(NAME man_numbers
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/man-numbers.sh --check $<TARGET_FILE:sphtube>)
+set_tests_properties(man_numbers PROPERTIES LABELS "cli;man")
