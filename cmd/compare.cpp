@@ -92,7 +92,7 @@ int cmd_compare(const Context& ctx, const Args& args) {
   options.add_options()
       ("input", po::value<std::string>()->default_value("-"), "snapshot to measure, - for stdin (positional)")
       ("against", po::value<std::string>(), "compare against this snapshot (interpolated in x) instead of the "
-                                            "exact solution")
+                                            "scene's solution")
       ("window", po::value<std::string>(), "A:B, measure only particles with A <= x <= B")
       ("format", po::value<std::string>()->default_value("table"),
        "table, csv (field,L1,L2,Linf) or run (one row of a run table, as plot-data reads it)")
@@ -105,8 +105,10 @@ int cmd_compare(const Context& ctx, const Args& args) {
   if (vm.count("help")) {
     print_help("sphtube compare [FILE|-] [--against FILE] [--window A:B] [--format table|csv|run] [--max-l1 rho=B,...]\n"
                "       [--snapshot K | --time T]",
-               "Measures the last (or the chosen) snapshot of the input against the exact Riemann solution of its own scene at\n"
-               "its own time (or against another snapshot). Over the N_w particles in the window:\n"
+               "Measures the last (or the chosen) snapshot of the input against the solution of its own scene at\n"
+               "its own time: the exact Riemann solution, the linear sound wave (sound-wave) or a reference\n"
+               "solution stored in the binary (blast-wave, shu-osher); or against another snapshot.\n"
+               "Over the N_w particles in the window:\n"
                "  L1 = (1/N_w) sum |f_i - f_exact(x_i)|,  L2 = sqrt((1/N_w) sum (f_i - f_exact(x_i))^2),\n"
                "  Linf = max |f_i - f_exact(x_i)|,  for f = rho, v, p, u.\n"
                "The default window is the scene's compare.window, or else the domain less the frozen\n"

@@ -19,7 +19,7 @@ const std::vector<Command>& commands() {
       {"init", "write the initial particles of a scene", cmd_init},
       {"run", "evolve a snapshot to the scene's end time", cmd_run},
       {"riemann", "the exact Riemann solution (sampled, or its star state)", cmd_riemann},
-      {"compare", "error norms against the exact solution or another snapshot", cmd_compare},
+      {"compare", "error norms against the exact or a reference solution, or another snapshot", cmd_compare},
       {"convert", "copy snapshots from one format to another (csv, netcdf, ...)", cmd_convert},
       {"plugins", "list the format plugins and where they were looked for", cmd_plugins},
       {"plot-data", "plot-ready data, or a gnuplot script, from snapshots or run tables", cmd_plot_data},
