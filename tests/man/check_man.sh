@@ -74,12 +74,13 @@ global_options() {
 }
 
 check_synopsis() {
-  local binary=$1 mandir=$2 cmd option page synopsis named globals
+  local binary=$1 mandir=$2 cmd option page synopsis named globals help
   globals=$(global_options "$binary")
   for cmd in $(commands "$binary"); do
     page=$mandir/sphtube-$cmd.1
     [ -f "$page" ] || { fail "$page: missing"; continue; }
     synopsis=$(section "$page" SYNOPSIS)
+    help=$(help_options "$binary" "$cmd")
     # --help is in OPTIONS, and --input is the FILE of the synopsis; an
     # option with a short form may be shown by it ("  -o [ --output ] arg").
     local long short
@@ -91,7 +92,7 @@ check_synopsis() {
     named=$( (section "$page" SYNOPSIS; section "$page" OPTIONS) | grep -oE -- '(^|[^a-z0-9-])--[a-z0-9][a-z0-9-]*' |
       grep -oE -- '--[a-z0-9-]+' | sort -u)
     for option in $named; do
-      help_options "$binary" "$cmd" | grep -qxF -- "$option" || grep -qxF -- "$option" <<<"$globals" ||
+      grep -qxF -- "$option" <<<"$help" || grep -qxF -- "$option" <<<"$globals" ||
         fail "$page: names option $option, which 'sphtube $cmd --help' lacks"
     done
   done
