@@ -109,6 +109,11 @@ TEST_CASE("a bad option value is a usage error (2), a bad scene file a runtime e
 TEST_CASE("a command reading a snapshot from a terminal says so instead of waiting", "[cli]") {
   Scratch s;
   // script(1) gives the command a terminal on stdin; timeout stops a silent wait.
+  // A build without pseudo-terminals (some chroots) cannot show it.
+  if (s.sh("timeout 20 script -qec true /dev/null").status != 0) {
+    WARN("script(1) cannot open a pseudo-terminal here: not checked");
+    return;
+  }
   for (const char* cmd : {"compare", "run", "convert"}) {
     const auto r = s.sh(std::string("timeout 20 script -qec 'SPHTUBE ") + cmd + "' /dev/null");
     CHECK(r.status == 2);
