@@ -80,7 +80,7 @@ check_synopsis() {
     page=$mandir/sphtube-$cmd.1
     [ -f "$page" ] || { fail "$page: missing"; continue; }
     synopsis=$(section "$page" SYNOPSIS)
-    help=$(help_options "$binary" "$cmd")
+    help=$(help_options "$binary" "$cmd" || true)  # help has no option lines
     # --help is in OPTIONS, and --input is the FILE of the synopsis; an
     # option with a short form may be shown by it ("  -o [ --output ] arg").
     local long short
