@@ -61,7 +61,17 @@ int cmd_riemann(const Context&, const Args& args) {
   if (!(xmin < xmax)) throw UsageError("need --xmin < --xmax");
   if (t < 0.0) throw UsageError("--time must be >= 0");
 
-  const riemann::Solver solver(left, right, gamma);
+  // States given as options that the solver rejects are bad option values
+  // (exit 2); a scene's own states were checked when it was read.
+  const bool states_given = vm.count("left") || vm.count("right") || vm.count("gamma");
+  const riemann::Solver solver = [&] {
+    try {
+      return riemann::Solver(left, right, gamma);
+    } catch (const ConfigError& e) {
+      if (states_given) throw UsageError(e.what());
+      throw;
+    }
+  }();
   // States whose solution a double cannot hold (p 1e308 | 1e-308) give inf
   // and nan; say so instead of printing them.
   const auto finite = [&](const std::string& where, std::initializer_list<double> values) {

@@ -162,6 +162,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   }
   const int threads = static_cast<int>(bounded_option(vm, "threads", 1, kMaxThreads));
   const std::string input = vm["input"].as<std::string>();
+  refuse_terminal_input(ctx, input);
   Snapshot snapshot = read_snapshot(input, selection_of(vm));
   if (vm.count("set"))
     for (const auto& assignment : vm["set"].as<std::vector<std::string>>()) {
@@ -169,11 +170,11 @@ int cmd_run(const Context& ctx, const Args& args) {
       if (!key_value) throw UsageError("--set '" + assignment + "': expected section.key=value");
       // The particles were placed by init: such a key would only make the
       // metadata (and compare's exact solution) disagree with them.
-      if (is_initial_condition_key(std::string(key_value->first)))
-        throw UsageError("--set '" + assignment + "': " + std::string(key_value->first) +
+      if (is_initial_condition_key(std::string(trim(key_value->first))))
+        throw UsageError("--set '" + assignment + "': " + std::string(trim(key_value->first)) +
                          " sets the initial particles, which run does not place; use 'sphtube init --set " +
                          assignment + "'");
-      snapshot.scene.set(std::string(key_value->first), std::string(key_value->second));
+      set_scene_key(snapshot.scene, assignment);
     }
   const SceneParams& params = snapshot.scene.params();
   const double t_end = vm.count("t-end") ? vm["t-end"].as<double>() : params.t_end;
@@ -236,6 +237,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   };
   auto emit = [&](const ParticleState& state, double time, long step, const char* status) {
     writer->write(snapshot_of(state, time, step, status));
+    ctx.log->debug("wrote the snapshot at t = {}, step {} ({})", format_double(time), step, status);
   };
   // The output is whole once committed: the checkpoint has done its job.
   auto commit = [&] {

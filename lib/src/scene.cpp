@@ -12,6 +12,7 @@
 #include "sphtube/ini.hpp"
 #include "sphtube/kernel.hpp"
 #include "sphtube/riemann.hpp"
+#include "sphtube/text.hpp"
 
 namespace sphtube {
 namespace {
@@ -193,6 +194,13 @@ void size_domain(SceneParams& p, const std::string& where) {
   if (auto_right) p.xmax = p.x0 + (reach_right + q * spacing(p.right, p.left));
 }
 
+// "unknown scene key 'k'", and the nearest key when there is one near.
+std::string unknown_key(const std::string& key) {
+  std::vector<std::string_view> names;
+  for (const auto& known : scene_keys()) names.emplace_back(known.name);
+  return "unknown scene key '" + key + "'" + did_you_mean(key, names);
+}
+
 }  // namespace
 
 // Text and --set overrides both go through values_ and where_, so that
@@ -203,7 +211,7 @@ Scene Scene::parse(const std::string& text, const std::string& origin,
   scene.origin_ = origin;
   for (const auto& key : scene_keys()) scene.values_[key.name] = key.default_value;
   for (const auto& entry : parse_ini(text, origin)) {
-    if (!is_scene_key(entry.key)) throw InputError(origin, entry.line, "unknown scene key '" + entry.key + "'");
+    if (!is_scene_key(entry.key)) throw InputError(origin, entry.line, unknown_key(entry.key));
     scene.values_[entry.key] = entry.value;
     scene.where_[entry.key] = origin + ":" + std::to_string(entry.line);
   }
@@ -211,7 +219,7 @@ Scene Scene::parse(const std::string& text, const std::string& origin,
     const auto eq = assignment.find('=');
     if (eq == std::string::npos) throw ConfigError("--set '" + assignment + "': expected section.key=value");
     const std::string key = trim_blanks(assignment.substr(0, eq));
-    if (!is_scene_key(key)) throw ConfigError("--set '" + assignment + "': unknown scene key '" + key + "'");
+    if (!is_scene_key(key)) throw ConfigError("--set '" + assignment + "': " + unknown_key(key));
     scene.values_[key] = trim_blanks(assignment.substr(eq + 1));
     scene.where_[key] = "--set " + key;
   }
@@ -223,9 +231,13 @@ Scene Scene::load(const std::string& name_or_file, const std::vector<std::string
   for (const auto& builtin : builtin_scenes())
     if (name_or_file == builtin.name) return parse(builtin.ini, builtin.name, overrides);
   std::ifstream file(name_or_file);
-  if (!file)
+  if (!file) {
+    std::vector<std::string_view> names;
+    for (const auto& builtin : builtin_scenes()) names.emplace_back(builtin.name);
     throw ConfigError("no scene '" + name_or_file +
-                      "': not a built-in scene (see 'sphtube init --list') and not a readable file");
+                      "': not a built-in scene (see 'sphtube init --list') and not a readable file" +
+                      did_you_mean(name_or_file, names));
+  }
   std::ostringstream text;
   text << file.rdbuf();
   return parse(text.str(), name_or_file, overrides);
@@ -237,7 +249,7 @@ Scene Scene::from_entries(const std::vector<std::pair<std::string, std::string>>
   scene.origin_ = origin;
   for (const auto& key : scene_keys()) scene.values_[key.name] = key.default_value;
   for (const auto& [key, value] : entries) {
-    if (!is_scene_key(key)) throw ConfigError(origin + ": unknown scene key '" + key + "'");
+    if (!is_scene_key(key)) throw ConfigError(origin + ": " + unknown_key(key));
     scene.values_[key] = value;
     scene.where_[key] = origin;
   }
@@ -246,7 +258,7 @@ Scene Scene::from_entries(const std::vector<std::pair<std::string, std::string>>
 }
 
 void Scene::set(const std::string& key, const std::string& value) {
-  if (!is_scene_key(key)) throw ConfigError("unknown scene key '" + key + "'");
+  if (!is_scene_key(key)) throw ConfigError(unknown_key(key));
   const auto old = values_[key];
   values_[key] = value;
   try {
@@ -259,7 +271,7 @@ void Scene::set(const std::string& key, const std::string& value) {
 
 const std::string& Scene::get(const std::string& key) const {
   const auto it = values_.find(key);
-  if (it == values_.end()) throw ConfigError("unknown scene key '" + key + "'");
+  if (it == values_.end()) throw ConfigError(unknown_key(key));
   return it->second;
 }
 
