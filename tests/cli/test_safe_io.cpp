@@ -198,7 +198,8 @@ TEST_CASE("counts, lengths and thread numbers have bounds named in the error", "
   // timeout: before the bounds, --every 1e-300 built its list of output
   // times forever.
   const std::vector<Case> cases = {
-      {"init -n 1000000000000 -o out.csv", 1, "particles.n: must be at most 100000000, got 1000000000000"},
+      // a bad option value: exit 2, as for every usage error (sphtube(1))
+      {"init -n 1000000000000 -o out.csv", 2, "particles.n: must be at most 100000000, got 1000000000000"},
       {"run in.csv --every 1e-300 -o out.csv", 2, "--every 1e-300 asks for more than 100000 snapshots"},
       {"run in.csv --threads 10000 -o out.csv", 2, "--threads must be at most 256, got 10000"},
       {"sweep --jobs 10000 > out.csv", 2, "--jobs must be at most 256, got 10000"},
