@@ -20,12 +20,14 @@ foreach(scene blast-wave shu-osher)
 endforeach()
 configure_file(src/reference_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/reference_data.cpp @ONLY)
 
-# The header-only text helpers (text.hpp, numbers.hpp) and the temporary
-# output file (temp_file.hpp), with the plugin ABI header beside them: what the
-# format plugins share with the core while linking nothing of it.
+# lib/common: the plugin ABI header (format_plugin.h), the header-only text
+# helpers (text.hpp, numbers.hpp) and the temporary output file
+# (temp_file.hpp), all that the format plugins see of the project: they
+# share these with the core while linking nothing of it, and cannot include
+# the core's own headers (lib/include).
 add_library(sphtube_text INTERFACE)
 target_include_directories(sphtube_text INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/common>)
 
 # One translation unit per kernel for the schemes (their force passes are
 # the slowest code to compile), so that a build compiles them in parallel.

@@ -5,7 +5,7 @@ set(SPHTUBE_BAD_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/bad PARENT_SCOPE)
 set(SPHTUBE_BAD_CSV_DIR ${CMAKE_CURRENT_BINARY_DIR}/bad-csv PARENT_SCOPE)
 function(sphtube_bad_plugin target file name dir)
   add_library(${target} MODULE ${file})
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/lib/include)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/lib/common)
   target_compile_definitions(${target} PRIVATE BAD_PLUGIN_NAME="${name}")
   target_link_libraries(${target} PRIVATE sphtube_warnings)
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${name} C_VISIBILITY_PRESET hidden
