@@ -198,7 +198,8 @@ int cmd_run(const Context& ctx, const Args& args) {
                        std::to_string(kMaxOutputs) + " checkpoints before t = " + format_double(t_end));
     checkpoint.emplace(checkpoint_path(output), interval, snapshot.time);
   }
-  if (vm.count("t-end")) snapshot.scene.set("scene.t_end", format_double(t_end));
+  // --t-end stops this run early; the scene keeps its own end time, so that
+  // `run --t-end T | run` goes on to it.
   add_history(snapshot, ctx, vm);
   snapshot.source = std::string("sphtube ") + version();
   snapshot.info.clear();

@@ -154,6 +154,20 @@ TEST_CASE("run: output times, several snapshots, history", "[cli]") {
   CHECK(csv_l1(r.out, "u") == 0.0);
 }
 
+TEST_CASE("run --t-end stops early and leaves the scene's end time for a second run", "[cli]") {
+  Scratch s;
+  auto r = s.sh("SPHTUBE init -n 100 | SPHTUBE -q run --t-end 0.1 > half.csv && grep -E '^# (time|scene.t_end) = ' "
+                "half.csv && SPHTUBE -q run half.csv > full.csv && grep -E '^# (time|scene.t_end) = ' full.csv");
+  REQUIRE(r.status == 0);
+  CHECK(r.out == "# scene.t_end = 0.2\n# time = 0.1\n# scene.t_end = 0.2\n# time = 0.2\n");
+  // Not yet the same run as one to 0.2 (the restart recomputes the rates
+  // from the state): measured L1(rho) 6.3e-6 at n = 100; viscosity.alpha
+  // 0.9 instead of 1 moves it by 3.8e-4.
+  r = s.sh("SPHTUBE init -n 100 | SPHTUBE -q run > one.csv && SPHTUBE compare full.csv --against one.csv --format csv");
+  REQUIRE(r.status == 0);
+  CHECK(csv_l1(r.out, "rho") < 1e-4);
+}
+
 TEST_CASE("compare --max-l1 gates scripts", "[cli]") {
   Scratch s;
   REQUIRE(s.sh("SPHTUBE init -n 100 | SPHTUBE -q run > f.csv").status == 0);

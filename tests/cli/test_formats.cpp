@@ -85,7 +85,7 @@ TEST_CASE("ncdump -h shows the CF attributes, the scene and the chunking", "[cli
         "rho:long_name = \"density\" ;", "rho:units = \"1\" ;", "rho:coordinates = \"x\" ;",
         "rho:_ChunkSizes = 1, 50 ;", ":Conventions = \"CF-1.8\" ;", ":source = \"sphtube " SPHTUBE_VERSION "\" ;",
         ":title = \"sphtube snapshots of the scene \\'sod\\'\" ;", ":scene.gamma = \"1.4\" ;",
-        ":scene.t_end = \"0.01\" ;"})
+        ":scene.t_end = \"0.2\" ;"})  // the scene's own end time: --t-end does not rewrite it
     CHECK(contains(r.out, part));
   // history: init's line, then run's, newline separated.
   CHECK(std::regex_search(r.out, std::regex(":history = \"[0-9TZ:-]+: sphtube init --scene sod -n 50\\\\n"
