@@ -3,11 +3,13 @@
 # path outside it.
 #   check_self_contained.sh SOURCE_DIR
 # Fails when a file
-#   - names the style or conventions documents that live outside the
-#     repository (the project's own are docs/CODING.md, docs/INTERFACES.md),
-#   - names a path outside the repository: ../shared, a seed/ folder, /work/,
+#   - names a Markdown document (NAME.md) that is not one of the
+#     repository's own (README.md, docs/*.md),
+#   - names a relative path that climbs above the repository (more "../"
+#     than the file is deep),
 #   - cites a docs/*.md file that does not exist, or a section
 #     "(docs/X.md, Section)" that X.md has no "## Section" heading for.
+# It names no outside document itself: what it knows is the repository's.
 # The files checked are those git knows (tracked, or new and not ignored);
 # outside git (a source package), every file but build output.
 # A failure prints file:line and what, and exits 1.
@@ -38,8 +40,8 @@ for f in "${files[@]}"; do [ "$f" = "$self" ] || checked+=("$f"); done
 # figures, -H names the file even for one), then one awk pass that judges
 # each: forks are what makes a shell check slow.
 status=0
-{ grep -HnIE '(STYLE|CONVENTIONS)\.md|shared|seed/|/work/|docs/[A-Za-z0-9_-]+\.md' -- "${checked[@]}" || true; } |
-  awk '
+{ grep -HnIE '[A-Za-z0-9_-]\.md|\.\./' -- "${checked[@]}" || true; } |
+  awk -v own="$(printf '%s\n' "${files[@]}" | grep -E '(^|/)[^/]+\.md$' | sed 's|.*/||' | sort -u | tr '\n' ' ')" '
     function fail(what) { print "FAIL: " where ": " what > "/dev/stderr"; failures++ }
     function exists(path,   line, ok) {
       if (!(path in known)) {
@@ -62,14 +64,22 @@ status=0
       colon = index($0, ":"); file = substr($0, 1, colon - 1); rest = substr($0, colon + 1)
       colon = index(rest, ":"); where = file ":" substr(rest, 1, colon - 1); text = substr(rest, colon + 1)
 
-      # The style and conventions documents outside the repository, by name:
-      # the project has its own, docs/CODING.md and docs/INTERFACES.md.
-      if (text ~ /(STYLE|CONVENTIONS)\.md/) fail("cites STYLE.md or CONVENTIONS.md, which are not in the repository: " text)
-
-      # Paths outside the repository.
-      if (text ~ /\.\.\/+shared|(^|[^[:alnum:]_.-])shared\/+(STYLE|CONVENTIONS|seed|hooks)|(^|[^[:alnum:]_-])seed\/|(^|[^[:alnum:]_.-])\/work\//)
-        fail("names a path outside the repository: " text)
-
+      # Markdown documents: only the repository'"'"'s own (a name built from a
+      # shell variable, as "$out/X.md", is an output, not a citation).
+      t = text
+      while (match(t, /[$A-Za-z0-9_.\/-]*[A-Za-z0-9_-]\.md/)) {
+        name = substr(t, RSTART, RLENGTH); t = substr(t, RSTART + RLENGTH)
+        if (index(name, "$")) continue
+        sub(/.*\//, "", name)
+        if (index(" " own, " " name " ") == 0) fail("names " name ", which is not a document of the repository")
+      }
+      # Relative paths that climb above the repository.
+      depth = gsub(/\//, "/", file)
+      t = text
+      while (match(t, /(\.\.\/)+/)) {
+        if (RLENGTH / 3 > depth) fail("names a path above the repository: " text)
+        t = substr(t, RSTART + RLENGTH)
+      }
       # Cited docs exist, and so do the sections cited in them.
       t = text
       while (match(t, /docs\/[A-Za-z0-9_-]+\.md(, [A-Za-z][A-Za-z0-9 -]*[A-Za-z0-9])?/)) {
