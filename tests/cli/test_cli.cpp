@@ -6,6 +6,7 @@
 #include "shell.hpp"
 #include "sphtube/text.hpp"
 
+using sphtube::test::count_lines;
 using sphtube::test::Scratch;
 
 namespace {
@@ -20,7 +21,6 @@ double csv_l1(const std::string& csv, const std::string& field) {
   return -1.0;
 }
 
-std::size_t count_lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
 }  // namespace
 

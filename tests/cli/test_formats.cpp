@@ -10,6 +10,8 @@
 #include "shell.hpp"
 #include "sphtube/text.hpp"
 
+using sphtube::test::contains;
+using sphtube::test::count_lines;
 using sphtube::test::Scratch;
 
 namespace {
@@ -21,11 +23,6 @@ const std::string kGoldenInit = kData + "/golden-init-sod-n50.csv";
 //   sphtube init --scene worksheet -n 60 | sphtube -q run --every 0.1 --t-end 0.2 --no-history
 const std::string kGoldenRun = kData + "/golden-run-worksheet-n60.csv";
 
-std::size_t count_lines(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 }  // namespace
 

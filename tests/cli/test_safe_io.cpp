@@ -18,11 +18,12 @@
 #include "shell.hpp"
 #include "sphtube/text.hpp"
 
+using sphtube::test::contains;
+using sphtube::test::count_lines;
 using sphtube::test::Scratch;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // A character device node `name` in the scratch directory with the numbers
 // of a real one (mem(4): 1,3 is null, 1,7 is full); false without root, or
@@ -293,8 +294,7 @@ TEST_CASE("every reader refuses negative u and p, rows the scene does not have, 
   Scratch s;
   REQUIRE(s.sh("SPHTUBE init -n 40 --no-history > good.csv").status == 0);
   const std::string good = Scratch::read(s.path("good.csv"));
-  const std::size_t header = static_cast<std::size_t>(
-      std::count(good.begin(), good.begin() + static_cast<long>(good.find("x,v,m,h,rho,u,p,cs\n")), '\n')) + 1;
+  const std::size_t header = count_lines(good.substr(0, good.find("x,v,m,h,rho,u,p,cs\n"))) + 1;
   const std::string row = std::to_string(header + 1);
   struct Case {
     const char* name;
