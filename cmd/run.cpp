@@ -10,6 +10,7 @@
 #include <cstring>
 #include <iostream>
 #include <optional>
+#include <utility>
 
 #include "commands.hpp"
 #include "sphtube/error.hpp"
@@ -91,6 +92,13 @@ class StopOnSignals {
 // Snapshots one run may write with --every: a longer list of output times is
 // a typo in DT, and would hold the run building it.
 constexpr long kMaxOutputs = 100'000;
+
+// Whether a --set key changes what the scheme computes, so that the input's
+// last pass is not this run's: all but the names, the end time, outputs and
+// compare's window.
+bool changes_scheme(const std::string& key) {
+  return key != "scene.name" && key != "scene.t_end" && key.rfind("output.", 0) != 0 && key.rfind("compare.", 0) != 0;
+}
 
 // FILE.checkpoint.EXT beside FILE.EXT: the extension stays last, so the
 // checkpoint has the output's format.
@@ -175,6 +183,8 @@ int cmd_run(const Context& ctx, const Args& args) {
                          " sets the initial particles, which run does not place; use 'sphtube init --set " +
                          assignment + "'");
       set_scene_key(snapshot.scene, assignment);
+      // The last pass is another scheme's: the run makes its own.
+      if (changes_scheme(std::string(trim(key_value->first)))) snapshot.last_pass = {};
     }
   const SceneParams& params = snapshot.scene.params();
   const double t_end = vm.count("t-end") ? vm["t-end"].as<double>() : params.t_end;
@@ -206,16 +216,19 @@ int cmd_run(const Context& ctx, const Args& args) {
 
   const StopOnSignals stop_on_signals;
   auto writer = open_snapshot_writer(output, write_options(vm));
-  auto sim = make_simulation(snapshot.scene, snapshot.particles, snapshot.time, snapshot.step, threads);
+  auto sim = make_simulation(snapshot.scene, snapshot.particles, snapshot.time, snapshot.step, threads,
+                             std::exchange(snapshot.last_pass, {}));
   const auto start = std::chrono::steady_clock::now();
   const long first_step = snapshot.step;
   const std::size_t n = snapshot.particles.size();
   // Mass, momentum and energy depend only on m, v and u, which the density
   // pass does not change: the input's totals are the run's initial totals.
   const Totals initial = totals_of(snapshot.particles);
-  auto snapshot_of = [&](const ParticleState& state, double time, long step, const char* status) {
+  auto snapshot_of = [&](const ParticleState& state, const LastPass& last, double time, long step,
+                         const char* status) {
     Snapshot out = snapshot;
     out.particles = state;
+    out.last_pass = last;
     out.time = time;
     out.step = step;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -236,9 +249,16 @@ int cmd_run(const Context& ctx, const Args& args) {
     out.set_info("mass_drift", format_double((now.mass - initial.mass) / initial.mass));
     return out;
   };
-  auto emit = [&](const ParticleState& state, double time, long step, const char* status) {
-    writer->write(snapshot_of(state, time, step, status));
-    ctx.log->debug("wrote the snapshot at t = {}, step {} ({})", format_double(time), step, status);
+  // The simulation's state now, with its last pass.
+  auto current = [&](const char* status) {
+    LastPass last;
+    sim->save_last_pass(last);
+    return snapshot_of(sim->state(), last, sim->time(), sim->step_count(), status);
+  };
+  auto emit = [&](const Snapshot& out) {
+    writer->write(out);
+    ctx.log->debug("wrote the snapshot at t = {}, step {} ({})", format_double(out.time), out.step,
+                   out.info_value("status").value_or(""));
   };
   // The output is whole once committed: the checkpoint has done its job.
   auto commit = [&] {
@@ -250,22 +270,21 @@ int cmd_run(const Context& ctx, const Args& args) {
   RunOptions opts;
   opts.t_end = t_end;
   opts.every = every;
-  opts.on_output = [&](const ParticleState& s, double t, long step) { emit(s, t, step, "ok"); };
+  opts.on_output = [&](const ParticleState&, double, long) { emit(current("ok")); };
   opts.on_step = [&](double t, long step) {
     bar.update(t, step);
-    if (checkpoint && checkpoint->due(t))
-      checkpoint->write(snapshot_of(sim->state(), t, step, "checkpoint"), write_options(vm));
+    if (checkpoint && checkpoint->due(t)) checkpoint->write(current("checkpoint"), write_options(vm));
   };
-  opts.on_failure = [&](const ParticleState& s, double t, long step) {
+  opts.on_failure = [&](const ParticleState& s, const LastPass& last, double t, long step) {
     bar.finish();
-    emit(s, t, step, "failed");
+    emit(snapshot_of(s, last, t, step, "failed"));
     commit();
   };
   opts.stop_requested = [] { return stop_signal != 0; };
   const RunReport report = run(*sim, opts);
   bar.finish();
   if (report.interrupted) {
-    emit(sim->state(), sim->time(), sim->step_count(), "interrupted");
+    emit(current("interrupted"));
     commit();
     ctx.log->warn("stopped by SIG{} at t = {}, step {}: wrote the last completed step with status = interrupted",
                   sigabbrev_np(stop_signal), format_double(sim->time()), sim->step_count());

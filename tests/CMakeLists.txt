@@ -19,6 +19,7 @@ add_executable(sphtube_tests
   cli/test_formats.cpp
   cli/test_plot_data.cpp
   cli/test_safe_io.cpp
+  cli/test_restart.cpp
   cli/test_habits.cpp
 )
 target_link_libraries(sphtube_tests PRIVATE sphtube_core sphtube_warnings Catch2::Catch2 spdlog::spdlog)

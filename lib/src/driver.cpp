@@ -55,6 +55,7 @@ RunReport run(Simulation& sim, const RunOptions& opts) {
   outputs.push_back(opts.t_end);
   const auto start = std::chrono::steady_clock::now();
   ParticleState last_good = sim.state();
+  LastPass last_good_pass;
   double last_good_time = sim.time();
   long last_good_step = sim.step_count();
   const long first_step = sim.step_count();
@@ -79,6 +80,7 @@ RunReport run(Simulation& sim, const RunOptions& opts) {
                                  ": the time step collapsed to " + format_double(dt),
                              sim.step_count(), sim.time(), -1);
         last_good = sim.state();
+        sim.save_last_pass(last_good_pass);
         last_good_time = sim.time();
         last_good_step = sim.step_count();
         sim.step(dt == remaining ? t_out : sim.time() + dt);
@@ -88,7 +90,7 @@ RunReport run(Simulation& sim, const RunOptions& opts) {
       if (opts.on_output) opts.on_output(sim.state(), sim.time(), sim.step_count());
     }
   } catch (const PhysicsError&) {
-    if (opts.on_failure) opts.on_failure(last_good, last_good_time, last_good_step);
+    if (opts.on_failure) opts.on_failure(last_good, last_good_pass, last_good_time, last_good_step);
     throw;
   }
   const auto stop = std::chrono::steady_clock::now();

@@ -24,6 +24,11 @@ const std::vector<std::string>& snapshot_columns() {
   return columns;
 }
 
+const std::vector<std::string>& restart_columns() {
+  static const std::vector<std::string> columns = {"alpha", "dv_dt", "du_dt", "dh_dt", "div_v"};
+  return columns;
+}
+
 std::optional<std::string> Snapshot::info_value(const std::string& key) const {
   for (const auto& [k, value] : info)
     if (k == key) return value;
@@ -46,7 +51,10 @@ constexpr std::size_t kErrorSize = 4096;          // plugin messages longer than
 constexpr std::size_t kProbeBytes = 64;           // enough for every format's magic
 constexpr double kMaxCount = 1e12;                // a step count beyond this is a typo, not a run
 const std::vector<std::string> kPositiveFields = {"m", "h", "rho"};
-const std::vector<std::string> kNonNegativeFields = {"u", "p"};
+const std::vector<std::string> kNonNegativeFields = {"u", "p", "alpha"};
+// The last pass's scalars, as metadata entries.
+constexpr const char* kDtAllowed = "dt_allowed";
+constexpr const char* kBoundaryForce = "boundary_force";
 
 bool listed(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
@@ -78,6 +86,19 @@ void check(const FormatPlugin& plugin, int status, const char* message) {
 template <class State>
 auto field_arrays(State& p) {
   return std::array{&p.x, &p.v, &p.m, &p.h, &p.rho, &p.u, &p.p, &p.cs};
+}
+
+// The arrays of restart_columns(), in that order: each written where it
+// holds a value per particle.
+template <class S>
+auto restart_arrays(S& s) {
+  return std::array{&s.particles.alpha, &s.last_pass.rates.dv_dt, &s.last_pass.rates.du_dt, &s.last_pass.rates.dh_dt,
+                    &s.last_pass.div_v};
+}
+
+unsigned field_flags(const std::string& name) {
+  return (listed(kPositiveFields, name) ? SPHTUBE_FIELD_POSITIVE : 0u) |
+         (listed(kNonNegativeFields, name) ? SPHTUBE_FIELD_NON_NEGATIVE : 0u);
 }
 
 std::string extension_of(const std::string& path) {
@@ -143,6 +164,10 @@ class PluginWriter final : public SnapshotWriter {
     add(SPHTUBE_META_STEP, "step", std::to_string(s.step));
     add(SPHTUBE_META_PARTICLES, "particles", std::to_string(s.particles.size()));
     for (const auto& [key, value] : s.info) add(SPHTUBE_META_INFO, key, value);
+    if (!s.last_pass.empty()) {
+      add(SPHTUBE_META_INFO, kDtAllowed, format_double(s.last_pass.dt_allowed));
+      add(SPHTUBE_META_INFO, kBoundaryForce, format_double(s.last_pass.boundary_force));
+    }
     std::vector<sphtube_meta> meta;
     for (std::size_t k = 0; k < text.size(); ++k)
       meta.push_back({text[k].first.c_str(), text[k].second.c_str(), kinds[k], 0});
@@ -150,6 +175,9 @@ class PluginWriter final : public SnapshotWriter {
     const auto arrays = field_arrays(s.particles);
     for (std::size_t c = 0; c < arrays.size(); ++c)
       fields.push_back({snapshot_columns()[c].c_str(), arrays[c]->data()});
+    const auto extra = restart_arrays(s);
+    for (std::size_t c = 0; c < extra.size(); ++c)
+      if (extra[c]->size() == s.particles.size()) fields.push_back({restart_columns()[c].c_str(), extra[c]->data()});
     const sphtube_snapshot view{"", 0, meta.data(), meta.size(), s.particles.size(), fields.data(), fields.size()};
     char error[kErrorSize] = "";
     check(*plugin_, plugin_->api().write(writer_, &view, error, sizeof error), error);
@@ -168,9 +196,8 @@ class PluginReader final : public SnapshotReader {
  public:
   PluginReader(std::shared_ptr<const FormatPlugin> plugin, const std::string& path) : plugin_(std::move(plugin)) {
     std::vector<sphtube_field_spec> specs;
-    for (const auto& name : snapshot_columns())
-      specs.push_back({name.c_str(), (listed(kPositiveFields, name) ? SPHTUBE_FIELD_POSITIVE : 0u) |
-                                         (listed(kNonNegativeFields, name) ? SPHTUBE_FIELD_NON_NEGATIVE : 0u)});
+    for (const auto& name : snapshot_columns()) specs.push_back({name.c_str(), field_flags(name)});
+    for (const auto& name : restart_columns()) specs.push_back({name.c_str(), field_flags(name) | SPHTUBE_FIELD_OPTIONAL});
     char error[kErrorSize] = "";
     check(*plugin_, plugin_->api().open_reader(path.c_str(), specs.data(), specs.size(), &reader_, error,
                                                sizeof error),
@@ -198,6 +225,14 @@ class PluginReader final : public SnapshotReader {
     std::vector<std::pair<std::string, std::string>> scene_entries;
     std::optional<double> time;
     std::optional<long> step;
+    // A number of the last pass: finite, and dt_allowed > 0.
+    const auto last_pass_value = [&](const sphtube_meta& m, bool positive) {
+      const auto number = parse_double(m.value);
+      if (!number || !std::isfinite(*number) || (positive && !(*number > 0.0)))
+        input_error(origin, m.line, std::string(m.key) + ": '" + m.value + "' is not a finite number" +
+                                        (positive ? " > 0" : ""));
+      return *number;
+    };
     for (std::size_t k = 0; k < view.n_meta; ++k) {
       const sphtube_meta& m = view.meta[k];
       const std::string key = m.key, value = m.value;
@@ -213,6 +248,10 @@ class PluginReader final : public SnapshotReader {
         if (!number || *number < 0 || *number != std::floor(*number) || *number > kMaxCount)
           input_error(origin, m.line, "step: '" + value + "' is not a whole number >= 0");
         step = static_cast<long>(*number);
+      } else if (key == kDtAllowed) {
+        s.last_pass.dt_allowed = last_pass_value(m, true);
+      } else if (key == kBoundaryForce) {
+        s.last_pass.boundary_force = last_pass_value(m, false);
       } else if (key == "particles") {
         // The count is the plugin's business: it handed over that many.
       } else if (is_scene_key(key)) {
@@ -232,18 +271,28 @@ class PluginReader final : public SnapshotReader {
     s.step = *step;
 
     const auto& columns = snapshot_columns();
-    if (view.n_fields != columns.size())
+    const auto& extra = restart_columns();
+    if (view.n_fields != columns.size() + extra.size())
       throw Error("the " + plugin_->name() + " plugin returned " + std::to_string(view.n_fields) + " fields, not " +
-                  std::to_string(columns.size()));
+                  std::to_string(columns.size() + extra.size()));
+    const auto field = [&](std::size_t c, const std::string& name) {
+      if (name != view.fields[c].name)
+        throw Error("the " + plugin_->name() + " plugin returned the field '" + view.fields[c].name + "' for '" +
+                    name + "'");
+      return view.fields[c].values;
+    };
     ParticleState& p = s.particles;
     p.resize(view.n_particles);
     const auto arrays = field_arrays(p);
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      if (columns[c] != view.fields[c].name)
-        throw Error("the " + plugin_->name() + " plugin returned the field '" + view.fields[c].name + "' for '" +
-                    columns[c] + "'");
-      std::copy(view.fields[c].values, view.fields[c].values + view.n_particles, arrays[c]->begin());
+      const double* values = field(c, columns[c]);
+      if (!values) throw Error("the " + plugin_->name() + " plugin returned no values for '" + columns[c] + "'");
+      std::copy(values, values + view.n_particles, arrays[c]->begin());
     }
+    const auto extra_arrays = restart_arrays(s);
+    for (std::size_t c = 0; c < extra.size(); ++c)
+      if (const double* values = field(columns.size() + c, extra[c]))
+        extra_arrays[c]->assign(values, values + view.n_particles);
     std::fill(p.omega.begin(), p.omega.end(), 1.0);
     check_particles(s, origin, view.line);
     return s;

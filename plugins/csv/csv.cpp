@@ -96,7 +96,10 @@ class Reader {
       : name_(path == "-" ? "<stdin>" : path),
         specs_(std::move(specs)),
         lines_(path == "-" ? static_cast<std::istream&>(std::cin) : file_) {
-    for (const auto& spec : specs_) spec_names_.emplace_back(spec.name);
+    for (const auto& spec : specs_) {
+      spec_names_.emplace_back(spec.name);
+      optional_.push_back((spec.flags & SPHTUBE_FIELD_OPTIONAL) != 0);
+    }
     if (path == "-") return;
     file_.open(path, std::ios::binary);
     if (!file_) fail_io("cannot open '" + path + "': " + std::strerror(errno));
@@ -140,7 +143,7 @@ class Reader {
     const std::size_t header_line = lines_.number();
 
     // Header: the requested columns, in any order; no unknown or repeated ones.
-    const CsvHeader header(line, spec_names_);
+    const CsvHeader header(line, spec_names_, optional_);
     columns_.assign(specs_.size(), {});
     for (auto& column : columns_) column.reserve(std::min(*count, kRowsReserved));
     std::vector<double> row(header.size());
@@ -149,6 +152,7 @@ class Reader {
         fail("truncated stream: " + std::to_string(i) + " of " + std::to_string(*count) + " particle rows");
       sphtube::parse_csv_row(line, row);
       for (std::size_t r = 0; r < specs_.size(); ++r) {
+        if (!header.has(r)) continue;
         const auto column = header.column(r);
         if (const auto problem = field_value_problem(specs_[r], row[column])) fail_at(column + 1, *problem);
         columns_[r].push_back(row[column]);
@@ -163,7 +167,8 @@ class Reader {
     for (std::size_t k = 0; k < keys_.size(); ++k)
       meta_.push_back({keys_[k].c_str(), values_[k].c_str(), SPHTUBE_META_UNKNOWN, meta_lines_[k]});
     fields_.clear();
-    for (std::size_t r = 0; r < specs_.size(); ++r) fields_.push_back({specs_[r].name, columns_[r].data()});
+    for (std::size_t r = 0; r < specs_.size(); ++r)
+      fields_.push_back({specs_[r].name, header.has(r) ? columns_[r].data() : nullptr});
     out = {name_.c_str(), header_line, meta_.data(), meta_.size(), *count, fields_.data(), fields_.size()};
     return true;
   }
@@ -204,6 +209,7 @@ class Reader {
   std::string name_;
   std::vector<sphtube_field_spec> specs_;
   std::vector<std::string> spec_names_;
+  std::vector<bool> optional_;
   std::ifstream file_;
   LineReader lines_;
   // The storage the last snapshot handed out points into.

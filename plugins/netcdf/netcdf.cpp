@@ -44,6 +44,11 @@ const std::map<std::string, std::string>& long_names() {
       {"m", "particle mass"},    {"h", "smoothing length"},
       {"rho", "density"},        {"u", "specific internal energy"},
       {"p", "pressure"},         {"cs", "sound speed"},
+      {"alpha", "viscosity parameter of the particle"},
+      {"dv_dt", "acceleration of the last force pass"},
+      {"du_dt", "heating rate of the last force pass"},
+      {"dh_dt", "rate of change of the smoothing length of the last force pass"},
+      {"div_v", "velocity divergence of the last force pass"},
   };
   return names;
 }
@@ -254,7 +259,9 @@ class Reader {
     // size is allocated: no file holds its doubles in less than 1/1032 of
     // their bytes, deflate's best ratio (zlib's technical details, "Maximum
     // compression factor"); so a 19 kB file cannot declare 10^8 particles.
-    const double declared_bytes = static_cast<double>(specs_.size()) * static_cast<double>(snapshots_) *
+    std::size_t present = 0;
+    for (const auto& spec : specs_) present += !(spec.flags & SPHTUBE_FIELD_OPTIONAL) || has_variable(spec.name);
+    const double declared_bytes = static_cast<double>(present) * static_cast<double>(snapshots_) *
                                   static_cast<double>(particles_) * sizeof(double);
     if (declared_bytes / kDeflateMaxRatio > static_cast<double>(info.st_size))
       fail("declares " + std::to_string(snapshots_) + " snapshots of " + std::to_string(particles_) +
@@ -264,8 +271,10 @@ class Reader {
     info_var_ = variable(kInfoVar, NC_STRING, {time_dim_});
     time_fill_ = fill_value(time_var_);
     for (const auto& spec : specs_) {
-      field_vars_.push_back(variable(spec.name, NC_DOUBLE, {time_dim_, particle_dim_}));
-      field_fills_.push_back(fill_value(field_vars_.back()));
+      // An optional field the file lacks is returned without values.
+      const bool absent = (spec.flags & SPHTUBE_FIELD_OPTIONAL) && !has_variable(spec.name);
+      field_vars_.push_back(absent ? kNoVariable : variable(spec.name, NC_DOUBLE, {time_dim_, particle_dim_}));
+      field_fills_.push_back(absent ? std::nullopt : fill_value(field_vars_.back()));
     }
     read_globals();
   }
@@ -305,8 +314,10 @@ class Reader {
         add(std::string(entry->first), std::string(entry->second));
       }
 
-    columns_.assign(specs_.size(), std::vector<double>(particles_));
+    columns_.assign(specs_.size(), {});
     for (std::size_t c = 0; c < specs_.size(); ++c) {
+      if (field_vars_[c] == kNoVariable) continue;
+      columns_[c].resize(particles_);
       const std::string name = specs_[c].name;
       nc_check(nc_get_vara_double(id, field_vars_[c], at, one, columns_[c].data()),
                name_ + ": cannot read '" + name + "' of snapshot " + std::to_string(k), SPHTUBE_INPUT_ERROR);
@@ -321,7 +332,8 @@ class Reader {
     for (std::size_t m = 0; m < keys_.size(); ++m)
       meta_.push_back({keys_[m].c_str(), values_[m].c_str(), SPHTUBE_META_UNKNOWN, 0});
     fields_.clear();
-    for (std::size_t c = 0; c < specs_.size(); ++c) fields_.push_back({specs_[c].name, columns_[c].data()});
+    for (std::size_t c = 0; c < specs_.size(); ++c)
+      fields_.push_back({specs_[c].name, field_vars_[c] == kNoVariable ? nullptr : columns_[c].data()});
     out = {name_.c_str(), 0, meta_.data(), meta_.size(), particles_, fields_.data(), fields_.size()};
     return true;
   }
@@ -347,6 +359,11 @@ class Reader {
     nc_check(nc_inq_dimlen(file_.id(), dim, &length), name_ + ": cannot read the dimension '" + name + "'",
              SPHTUBE_INPUT_ERROR);
     return dim;
+  }
+
+  bool has_variable(const std::string& name) const {
+    int var = -1;
+    return nc_inq_varid(file_.id(), name.c_str(), &var) == NC_NOERR;
   }
 
   int variable(const std::string& name, nc_type type, const std::vector<int>& dims) const {
@@ -405,6 +422,7 @@ class Reader {
   NcFile file_;
   std::size_t snapshots_ = 0, particles_ = 0, index_ = 0;
   int time_dim_ = -1, particle_dim_ = -1, time_var_ = -1, step_var_ = -1, info_var_ = -1;
+  static constexpr int kNoVariable = -1;  // an optional field the file lacks
   std::vector<int> field_vars_;
   std::optional<double> time_fill_;
   std::vector<std::optional<double>> field_fills_;

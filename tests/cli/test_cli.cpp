@@ -160,9 +160,10 @@ TEST_CASE("run --t-end stops early and leaves the scene's end time for a second 
                 "half.csv && SPHTUBE -q run half.csv > full.csv && grep -E '^# (time|scene.t_end) = ' full.csv");
   REQUIRE(r.status == 0);
   CHECK(r.out == "# scene.t_end = 0.2\n# time = 0.1\n# scene.t_end = 0.2\n# time = 0.2\n");
-  // Not yet the same run as one to 0.2 (the restart recomputes the rates
-  // from the state): measured L1(rho) 6.3e-6 at n = 100; viscosity.alpha
-  // 0.9 instead of 1 moves it by 3.8e-4.
+  // Not the same steps as one run to 0.2, which does not land on 0.1 (the
+  // run that does is the same to the last bit: test_restart.cpp): measured
+  // L1(rho) 5.9e-6 at n = 100; viscosity.alpha 0.9 instead of 1 moves it by
+  // 3.8e-4.
   r = s.sh("SPHTUBE init -n 100 | SPHTUBE -q run > one.csv && SPHTUBE compare full.csv --against one.csv --format csv");
   REQUIRE(r.status == 0);
   CHECK(csv_l1(r.out, "rho") < 1e-4);

@@ -86,6 +86,9 @@ typedef struct sphtube_snapshot {
 /* >= 0 (u and p). A plugin built before this flag ignores it; the host
  * checks it again, naming the particle. */
 #define SPHTUBE_FIELD_NON_NEGATIVE 2u
+/* A field the input may lack (a restart column): the reader then returns it
+ * with values = NULL. A plugin built before this flag requires the field. */
+#define SPHTUBE_FIELD_OPTIONAL 4u
 
 typedef struct sphtube_field_spec {
   const char* name;

@@ -123,7 +123,9 @@ class LineReader {
 // any order, each once, and no other. Throws TextError.
 class CsvHeader {
  public:
-  CsvHeader(std::string_view line, const std::vector<std::string>& wanted) : column_of_(wanted.size(), kAbsent) {
+  // optional[r]: the r-th wanted name may be missing (none may, if empty).
+  CsvHeader(std::string_view line, const std::vector<std::string>& wanted, const std::vector<bool>& optional = {})
+      : column_of_(wanted.size(), kAbsent) {
     const auto names = split(line, ',');
     size_ = names.size();
     for (std::size_t c = 0; c < names.size(); ++c) {
@@ -137,11 +139,14 @@ class CsvHeader {
       if (!found) throw TextError(c + 1, "unknown column '" + std::string(names[c]) + "'");
     }
     for (std::size_t r = 0; r < wanted.size(); ++r)
-      if (column_of_[r] == kAbsent) throw TextError(0, "header lacks the column '" + wanted[r] + "'");
+      if (column_of_[r] == kAbsent && !(r < optional.size() && optional[r]))
+        throw TextError(0, "header lacks the column '" + wanted[r] + "'");
   }
   // Fields in the header.
   std::size_t size() const noexcept { return size_; }
-  // The column (0-based) of the r-th wanted name.
+  // Whether the r-th wanted name is in the header (always, unless optional).
+  bool has(std::size_t r) const { return column_of_[r] != kAbsent; }
+  // The column (0-based) of the r-th wanted name, if has(r).
   std::size_t column(std::size_t r) const { return column_of_[r]; }
 
  private:

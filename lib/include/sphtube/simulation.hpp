@@ -42,6 +42,9 @@ class Simulation {
   virtual double boundary_impulse() const = 0;
   // Index range [first, last) of the particles that move (not frozen).
   virtual std::pair<std::size_t, std::size_t> moving_range() const = 0;
+  // What the next step reads of the last force pass (state.hpp), copied
+  // into `into`, whose arrays keep their capacity from call to call.
+  virtual void save_last_pass(LastPass& into) const = 0;
 };
 
 // Turns the scene's strings into the scheme's types once (docs/CODING.md, Terms) and
@@ -49,8 +52,12 @@ class Simulation {
 // `threads` threads (OpenMP) for its loops. A run's numbers do not depend on
 // the machine's timing, but do on `threads` in the last bits: the pair loop
 // adds the terms of particles on chunk edges in another order.
+// Given the last pass of the run that left `state` (a snapshot's), prepare()
+// takes it instead of a force pass on the state, so that the steps are that
+// run's to the last bit; a last pass that lacks what this scheme reads
+// (another scheme's, or none) is recomputed.
 std::unique_ptr<Simulation> make_simulation(const Scene& scene, ParticleState state, double time, long step,
-                                            int threads = 1);
+                                            int threads = 1, LastPass last = {});
 
 struct RunReport {
   long steps = 0;
@@ -67,9 +74,9 @@ struct RunOptions {
   std::function<void(const ParticleState&, double time, long step)> on_output;
   // Called after each step (for progress reporting); may be empty.
   std::function<void(double time, long step)> on_step;
-  // Called with the last good state when a step fails, before the
-  // PhysicsError is rethrown; may be empty.
-  std::function<void(const ParticleState&, double time, long step)> on_failure;
+  // Called with the last good state and its last pass when a step fails,
+  // before the PhysicsError is rethrown; may be empty.
+  std::function<void(const ParticleState&, const LastPass&, double time, long step)> on_failure;
   // Asked between steps; true stops the run there, with the state of the
   // last completed step and RunReport::interrupted set. May be empty.
   std::function<bool()> stop_requested;

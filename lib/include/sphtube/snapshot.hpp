@@ -20,6 +20,10 @@ inline constexpr int kSnapshotFormatVersion = 1;
 
 // The particle columns every snapshot carries, in output order.
 const std::vector<std::string>& snapshot_columns();
+// The columns a snapshot carries after them where its run has them: alpha
+// (a viscosity switch), then its last pass (state.hpp): dv_dt, du_dt,
+// dh_dt (adaptive h) and div_v (a d(div v)/dt switch).
+const std::vector<std::string>& restart_columns();
 
 struct Snapshot {
   Scene scene;
@@ -31,6 +35,9 @@ struct Snapshot {
   // ns_per_particle_step, energy_drift, ...), in order, as text.
   std::vector<std::pair<std::string, std::string>> info;
   ParticleState particles;
+  // What a restart needs of the last force pass; empty after init. Its
+  // scalars are the metadata entries dt_allowed and boundary_force.
+  LastPass last_pass;
 
   std::optional<std::string> info_value(const std::string& key) const;
   void set_info(const std::string& key, const std::string& value);

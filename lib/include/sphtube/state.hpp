@@ -39,4 +39,19 @@ struct Rates {
   }
 };
 
+// What a step reads of the force pass before it besides the particle state:
+// the rates of the first kick and of the predictor, the step the stability
+// conditions allow, the force of the ends, and the div v of a switch that
+// takes d(div v)/dt from two passes. The pass ran on predicted v and u, so
+// none of it can be recomputed from a snapshot's state: a snapshot carries
+// it, and a run restarted from it takes the steps the run would have taken
+// (docs/INTERFACES.md, Restart). Empty after init, which ran no step.
+struct LastPass {
+  Rates rates;                 // dh_dt empty with a fixed h
+  std::vector<double> div_v;   // empty unless a switch reads d(div v)/dt
+  double dt_allowed = 0.0;
+  double boundary_force = 0.0;
+  bool empty() const noexcept { return rates.dv_dt.empty(); }
+};
+
 }  // namespace sphtube

@@ -108,18 +108,20 @@ struct SchemeTable {
 // The simulation of `state` with kernel `Kernel` and the scene's scheme.
 template <class Kernel>
 std::unique_ptr<Simulation> make_sph_scheme(const SceneParams& p, ParticleState state, double time, long step,
-                                            int threads) {
+                                            int threads, LastPass last) {
   const SchemeTable<Kernel> table{p, Threads(threads)};
   if (p.smoothing == SmoothingRule::kAdaptive) {
     const AdaptiveSmoothing<Kernel> smoothing{p.eta, std::sqrt(p.h_tolerance)};
     SchemeParts parts = table.with_alpha(GradHForce{});
     return std::make_unique<SphScheme<Kernel, AdaptiveSmoothing<Kernel>>>(
-        p, std::move(state), time, step, smoothing, std::move(parts.pass), std::move(parts.alpha_switch), threads);
+        p, std::move(state), time, step, smoothing, std::move(parts.pass), std::move(parts.alpha_switch), threads,
+        std::move(last));
   }
   SchemeParts parts = table.with_alpha(FixedHForce{});
   return std::make_unique<SphScheme<Kernel, FixedSmoothing<Kernel>>>(p, std::move(state), time, step,
                                                                      FixedSmoothing<Kernel>{}, std::move(parts.pass),
-                                                                     std::move(parts.alpha_switch), threads);
+                                                                     std::move(parts.alpha_switch), threads,
+                                                                     std::move(last));
 }
 
 }  // namespace sphtube

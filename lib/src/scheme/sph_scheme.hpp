@@ -38,7 +38,8 @@ template <class Kernel, class Smoothing>
 class SphScheme final : public Simulation {
  public:
   SphScheme(const SceneParams& scene, ParticleState state, double time, long step, Smoothing smoothing,
-            std::unique_ptr<ForcePass> pass, std::unique_ptr<AlphaSwitch> alpha_switch, int threads)
+            std::unique_ptr<ForcePass> pass, std::unique_ptr<AlphaSwitch> alpha_switch, int threads,
+            LastPass last)
       : scene_(scene),
         eos_{scene.gamma},
         smoothing_(smoothing),
@@ -48,6 +49,7 @@ class SphScheme final : public Simulation {
         pass_(std::move(pass)),
         switch_(std::move(alpha_switch)),
         s_(std::move(state)),
+        restored_(std::move(last)),
         time_(time),
         step_(step) {
     const std::size_t n = s_.size();
@@ -62,13 +64,33 @@ class SphScheme final : public Simulation {
       if (!(s_.x[i] >= s_.x[i - 1])) throw InputError("snapshot", i + 1, "particles are not sorted by x");
     rates_.resize(n);
     pass_->init(s_);
-    if (switch_) switch_->init(s_);
+    if (switch_)
+      switch_->init(s_);
+    else
+      s_.alpha.clear();  // another scheme's: no pair reads it
   }
 
+  // A restart takes the last pass of the run it continues; a new run (or
+  // a restart with another scheme) makes its own.
   void prepare() override {
-    compute_forces();
-    if (switch_) switch_->start_run(context(), pass_->outputs());
+    if (!restore_last_pass()) {
+      compute_forces();
+      if (switch_) switch_->start_run(context(), pass_->outputs());
+    }
     threads_.parallel_for(0, s_.size(), [&](std::size_t i) { finish_thermodynamics(i); });
+  }
+
+  void save_last_pass(LastPass& into) const override {
+    into.rates.dv_dt = rates_.dv_dt;
+    into.rates.du_dt = rates_.du_dt;
+    if constexpr (Smoothing::kAdaptive)
+      into.rates.dh_dt = rates_.dh_dt;
+    else
+      into.rates.dh_dt.clear();
+    into.div_v.clear();
+    if (switch_) switch_->save(into);
+    into.dt_allowed = dt_allowed_;
+    into.boundary_force = boundary_force_;
   }
 
   double allowed_dt() const override { return dt_allowed_; }
@@ -123,6 +145,22 @@ class SphScheme final : public Simulation {
   TermContext context() {
     const auto [first, last] = moving_range();
     return TermContext{s_, rates_, fluid_, first, last};
+  }
+
+  // Takes restored_ if it holds all this scheme reads; false otherwise.
+  bool restore_last_pass() {
+    LastPass last = std::move(restored_);
+    const std::size_t n = s_.size();
+    const bool rates = last.rates.dv_dt.size() == n && last.rates.du_dt.size() == n &&
+                       (!Smoothing::kAdaptive || last.rates.dh_dt.size() == n);
+    if (!rates || !(last.dt_allowed > 0.0) || !std::isfinite(last.dt_allowed)) return false;
+    if (switch_ && !switch_->restore(last, n)) return false;
+    rates_.dv_dt = std::move(last.rates.dv_dt);
+    rates_.du_dt = std::move(last.rates.du_dt);
+    if constexpr (Smoothing::kAdaptive) rates_.dh_dt = std::move(last.rates.dh_dt);
+    dt_allowed_ = last.dt_allowed;
+    boundary_force_ = last.boundary_force;
+    return true;
   }
 
   [[noreturn]] void fail(const std::string& what, std::size_t particle) const {
@@ -186,6 +224,7 @@ class SphScheme final : public Simulation {
   std::unique_ptr<ForcePass> pass_;
   std::unique_ptr<AlphaSwitch> switch_;  // none without a viscosity switch
   ParticleState s_;
+  LastPass restored_;  // a restart's, until prepare() takes it
   Rates rates_;
   Fluid fluid_;
   double time_;

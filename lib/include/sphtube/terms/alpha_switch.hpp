@@ -27,6 +27,11 @@ class AlphaSwitch {
   // After the first force pass, and after each step's.
   virtual void start_run(const TermContext&, const PassOutputs&) {}
   virtual void end_step(double dt, TermContext& ctx, const PassOutputs& out) = 0;
+  // The history a restart needs, into and out of a snapshot's last pass
+  // (state.hpp); restore() is false, and changes nothing, when `last` lacks
+  // it for n particles.
+  virtual void save(LastPass&) const {}
+  virtual bool restore(const LastPass&, std::size_t) { return true; }
   // Per-particle history the switch keeps (for the sort that restores x order).
   virtual void for_each_array(const std::function<void(std::vector<double>&)>&) {}
 
@@ -44,6 +49,12 @@ class DivergenceRateSwitch : public AlphaSwitch {
   using AlphaSwitch::AlphaSwitch;
   void start_run(const TermContext&, const PassOutputs& out) override { remember(out); }
   void for_each_array(const std::function<void(std::vector<double>&)>& fn) override { fn(div_v_previous_); }
+  void save(LastPass& into) const override { into.div_v = div_v_previous_; }
+  bool restore(const LastPass& last, std::size_t n) override {
+    if (last.div_v.size() != n) return false;
+    div_v_previous_ = last.div_v;
+    return true;
+  }
 
   // div v of the step before (set by the tests)
   std::vector<double>& div_v_previous() noexcept { return div_v_previous_; }
