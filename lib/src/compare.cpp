@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -17,12 +18,8 @@
 namespace sphtube {
 namespace {
 
-struct Fields {
-  double rho, v, p, u;
-};
-
 Comparison accumulate(const Snapshot& snapshot, std::pair<double, double> window,
-                      const std::function<Fields(double x)>& reference) {
+                      const std::function<SolutionValues(double x)>& reference) {
   const ParticleState& s = snapshot.particles;
   Comparison c;
   c.window_min = window.first;
@@ -30,7 +27,7 @@ Comparison accumulate(const Snapshot& snapshot, std::pair<double, double> window
   c.norms = {{"rho"}, {"v"}, {"p"}, {"u"}};
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.x[i] < window.first || s.x[i] > window.second) continue;
-    const Fields ref = reference(s.x[i]);
+    const SolutionValues ref = reference(s.x[i]);
     const double errors[] = {s.rho[i] - ref.rho, s.v[i] - ref.v, s.p[i] - ref.p, s.u[i] - ref.u};
     for (std::size_t f = 0; f < c.norms.size(); ++f) {
       const double e = std::abs(errors[f]);
@@ -83,18 +80,31 @@ namespace {
 // The linear acoustic wave of perturb.kind = acoustic, moved by (v0 + cs0) t:
 // rho = rho0 (1 + A S), v = v0 + cs0 A S, p = p0 (1 + gamma A S),
 // S = sin(k (x - (v0 + cs0) t) + phase).
-Comparison compare_to_linear_wave(const Snapshot& snapshot, std::pair<double, double> window) {
+std::function<SolutionValues(double)> linear_wave(const Snapshot& snapshot) {
   const SceneParams& p = snapshot.scene.params();
-  const PrimitiveState& base = p.right;
+  const PrimitiveState base = p.right;
   const IdealGas eos{p.gamma};
   const double cs0 = eos.sound_speed(base.rho, base.p);
   const double shift = (base.v + cs0) * snapshot.time;
-  return accumulate(snapshot, window, [&](double x) {
-    const double a_s = p.perturb.amplitude * std::sin(p.perturb.wavenumber * (x - shift) + p.perturb.phase);
+  return [base, eos, cs0, shift, perturb = p.perturb, gamma = p.gamma](double x) {
+    const double a_s = perturb.amplitude * std::sin(perturb.wavenumber * (x - shift) + perturb.phase);
     const double rho = base.rho * (1.0 + a_s);
-    const double pressure = base.p * (1.0 + p.gamma * a_s);
-    return Fields{rho, base.v + cs0 * a_s, pressure, eos.internal_energy(rho, pressure)};
-  });
+    const double pressure = base.p * (1.0 + gamma * a_s);
+    return SolutionValues{rho, base.v + cs0 * a_s, pressure, eos.internal_energy(rho, pressure)};
+  };
+}
+
+// The particles of r at x, linearly interpolated between the two that
+// bracket x (sorted by x); constant beyond its ends.
+SolutionValues interpolate(const ParticleState& r, double x) {
+  const auto it = std::lower_bound(r.x.begin(), r.x.end(), x);
+  if (it == r.x.begin()) return SolutionValues{r.rho.front(), r.v.front(), r.p.front(), r.u.front()};
+  if (it == r.x.end()) return SolutionValues{r.rho.back(), r.v.back(), r.p.back(), r.u.back()};
+  const auto j = static_cast<std::size_t>(it - r.x.begin());
+  const double span = r.x[j] - r.x[j - 1];
+  const double t = span > 0.0 ? (x - r.x[j - 1]) / span : 0.0;
+  auto lerp = [&](const std::vector<double>& f) { return f[j - 1] + t * (f[j] - f[j - 1]); };
+  return SolutionValues{lerp(r.rho), lerp(r.v), lerp(r.p), lerp(r.u)};
 }
 
 // A built-in reference (lib/data/<scene>-reference.csv, built into the
@@ -148,54 +158,46 @@ const ReferenceSolution* find_reference(const std::string& scene) {
   return nullptr;
 }
 
-Comparison compare_to_exact(const Snapshot& snapshot, std::pair<double, double> window) {
+SceneSolution scene_solution(const Snapshot& snapshot) {
   const SceneParams& p = snapshot.scene.params();
   if (is_riemann_problem(p)) {
     const riemann::Solver solver({p.left.rho, p.left.v, p.left.p}, {p.right.rho, p.right.v, p.right.p}, p.gamma);
-    Comparison result = accumulate(snapshot, window, [&](double x) {
-      const riemann::State st = solver.sample(x, p.x0, snapshot.time);
-      return Fields{st.rho, st.v, st.p, riemann::specific_internal_energy(st, p.gamma)};
-    });
-    result.against = "the exact Riemann solution";
-    return result;
+    return {SceneSolution::Kind::kExactRiemann, "the exact Riemann solution", "exact",
+            [solver, x0 = p.x0, time = snapshot.time, gamma = p.gamma](double x) {
+              const riemann::State st = solver.sample(x, x0, time);
+              return SolutionValues{st.rho, st.v, st.p, riemann::specific_internal_energy(st, gamma)};
+            },
+            {}};
   }
-  if (p.perturb.kind == PerturbKind::kAcoustic && p.perturb.region == PerturbRegion::kAll && !p.x1) {
-    Comparison result = compare_to_linear_wave(snapshot, window);
-    result.against = "the linear sound wave";
-    return result;
-  }
+  if (p.perturb.kind == PerturbKind::kAcoustic && p.perturb.region == PerturbRegion::kAll && !p.x1)
+    return {SceneSolution::Kind::kLinearWave, "the linear sound wave", "linear wave", linear_wave(snapshot), {}};
   if (const ReferenceSolution* ref = find_reference(p.name)) {
     if (ref->csv[0] == '\0')
       throw ConfigError("scene '" + p.name + "': its reference solution was not built in (run scripts/make-reference.sh)");
-    const Snapshot reference = parse_reference(*ref);
+    auto reference = std::make_shared<const Snapshot>(parse_reference(*ref));
     // The reference holds one time; a snapshot at another time has none.
     constexpr double kTimeTolerance = 1e-12;
-    if (std::abs(snapshot.time - reference.time) > kTimeTolerance * std::max(1.0, reference.time))
-      throw ConfigError("scene '" + p.name + "': the reference solution is at t = " + format_double(reference.time) +
+    if (std::abs(snapshot.time - reference->time) > kTimeTolerance * std::max(1.0, reference->time))
+      throw ConfigError("scene '" + p.name + "': the reference solution is at t = " + format_double(reference->time) +
                         ", the snapshot at t = " + format_double(snapshot.time));
-    Comparison result = compare_to_snapshot(snapshot, reference, window);
-    result.against = "the reference solution of " + p.name;
-    return result;
+    std::vector<double> nodes = reference->particles.x;
+    return {SceneSolution::Kind::kReference, "the reference solution of " + p.name, "reference",
+            [reference](double x) { return interpolate(reference->particles, x); }, std::move(nodes)};
   }
   throw ConfigError("scene '" + p.name + "' has no exact or reference solution; compare it against a snapshot");
 }
 
+Comparison compare_to_exact(const Snapshot& snapshot, std::pair<double, double> window) {
+  const SceneSolution solution = scene_solution(snapshot);
+  Comparison result = accumulate(snapshot, window, solution.at);
+  result.against = solution.against;
+  return result;
+}
+
 Comparison compare_to_snapshot(const Snapshot& snapshot, const Snapshot& reference,
                                std::pair<double, double> window) {
-  const ParticleState& r = reference.particles;
-  if (r.size() < 2) throw ConfigError("the reference snapshot has fewer than two particles");
-  return accumulate(snapshot, window, [&](double x) {
-    // Linear interpolation between the reference particles bracketing x
-    // (sorted by x); constant beyond its ends.
-    const auto it = std::lower_bound(r.x.begin(), r.x.end(), x);
-    if (it == r.x.begin()) return Fields{r.rho.front(), r.v.front(), r.p.front(), r.u.front()};
-    if (it == r.x.end()) return Fields{r.rho.back(), r.v.back(), r.p.back(), r.u.back()};
-    const auto j = static_cast<std::size_t>(it - r.x.begin());
-    const double span = r.x[j] - r.x[j - 1];
-    const double t = span > 0.0 ? (x - r.x[j - 1]) / span : 0.0;
-    auto lerp = [&](const std::vector<double>& f) { return f[j - 1] + t * (f[j] - f[j - 1]); };
-    return Fields{lerp(r.rho), lerp(r.v), lerp(r.p), lerp(r.u)};
-  });
+  if (reference.particles.size() < 2) throw ConfigError("the reference snapshot has fewer than two particles");
+  return accumulate(snapshot, window, [&](double x) { return interpolate(reference.particles, x); });
 }
 
 }  // namespace sphtube

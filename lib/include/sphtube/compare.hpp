@@ -1,7 +1,9 @@
-// Error norms of a snapshot against the exact Riemann solution of its own
-// scene and time, or against another snapshot.
+// Error norms of a snapshot against the solution of its own scene and time
+// (exact, linear or a stored reference), or against another snapshot; and
+// that solution itself, which plot-data draws.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,11 +34,36 @@ struct Comparison {
 // moving at a wall or an open end: scene.hpp, end_wave_speed).
 std::pair<double, double> default_window(const Snapshot& snapshot);
 
-// Against the solution of the snapshot's scene at its time: the exact
-// Riemann solution for a two-state scene, the linear wave for an acoustic
-// perturbation of the whole tube, or the reference solution built in for the
-// scene's name (blast-wave, shu-osher) at its one time. Throws ConfigError
-// for a scene without any of these, or a time the reference does not hold.
+// The fields of a solution at one x.
+struct SolutionValues {
+  double rho, v, p, u;
+};
+
+// The solution of a snapshot's scene at the snapshot's time: what
+// compare_to_exact measures against and plot-data draws, one function for both.
+struct SceneSolution {
+  enum class Kind { kExactRiemann, kLinearWave, kReference };
+  Kind kind;
+  // For reports: "the exact Riemann solution", "the linear sound wave",
+  // "the reference solution of NAME".
+  std::string against;
+  // For a figure's key: "exact", "linear wave", "reference".
+  std::string label;
+  std::function<SolutionValues(double x)> at;
+  // Where `at` is linear between neighbours (a reference's own x, sorted),
+  // so that a line through these points is the solution; empty for a
+  // solution to be sampled on a grid.
+  std::vector<double> nodes;
+};
+
+// The exact Riemann solution for a two-state scene, the linear wave for an
+// acoustic perturbation of the whole tube, or the reference solution built in
+// for the scene's name (blast-wave, shu-osher) at its one time, linearly
+// interpolated in x. Throws ConfigError for a scene without any of these, or
+// a time the reference does not hold.
+SceneSolution scene_solution(const Snapshot& snapshot);
+
+// Against scene_solution(snapshot).
 Comparison compare_to_exact(const Snapshot& snapshot, std::pair<double, double> window);
 
 // A converged reference solution made by sphtube itself at high resolution
