@@ -1,4 +1,5 @@
-// sphtube compare: error norms against the exact solution or a snapshot.
+// sphtube compare: error norms against the solution of the snapshot's scene
+// (exact, linear wave or stored reference: scene_solution) or a snapshot.
 #include <cstdio>
 #include <spdlog/spdlog.h>
 
@@ -108,12 +109,15 @@ int cmd_compare(const Context& ctx, const Args& args) {
                "Measures the last (or the chosen) snapshot of the input against the solution of its own scene at\n"
                "its own time: the exact Riemann solution, the linear sound wave (sound-wave) or a reference\n"
                "solution stored in the binary (blast-wave, shu-osher); or against another snapshot.\n"
-               "Over the N_w particles in the window:\n"
-               "  L1 = (1/N_w) sum |f_i - f_exact(x_i)|,  L2 = sqrt((1/N_w) sum (f_i - f_exact(x_i))^2),\n"
-               "  Linf = max |f_i - f_exact(x_i)|,  for f = rho, v, p, u.\n"
+               "The first line of the table names which. Over the N_w particles in the window, f_ref the\n"
+               "solution measured against:\n"
+               "  L1 = (1/N_w) sum |f_i - f_ref(x_i)|,  L2 = sqrt((1/N_w) sum (f_i - f_ref(x_i))^2),\n"
+               "  Linf = max |f_i - f_ref(x_i)|,  for f = rho, v, p, u.\n"
                "The default window is the scene's compare.window, or else the domain less the frozen\n"
-               "particles and one kernel support next to each wall or frozen end. The report also gives the\n"
-               "particle count, steps and wall time of the run, so speed and error stand together.\n"
+               "particles, one kernel support next to each wall, frozen or open end, and, for a Riemann\n"
+               "problem, what the ends' own waves have reached ('sphtube plot-data --gnuplot' shades what it\n"
+               "leaves out). The report also gives the particle count, steps and wall time of the run, so\n"
+               "speed and error stand together.\n"
                "Exit status: 0, 1 if a --max-l1 bound is exceeded or on a runtime error, 2 on a usage error.",
                options);
     return 0;

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "sphtube/error.hpp"
-#include "sphtube/riemann.hpp"
 #include "sphtube/text.hpp"
 
 namespace sphtube {
@@ -148,23 +147,29 @@ std::vector<double> linear_grid(double a, double b, std::size_t points) {
   return x;
 }
 
-Profile exact_profile(const Snapshot& snapshot, std::size_t points) {
+Profile solution_profile(const Snapshot& snapshot, const SceneSolution& solution, std::size_t points) {
   const ParticleState& s = snapshot.particles;
   if (s.size() < kMinimumGridPoints) throw ConfigError("the snapshot has fewer than two particles");
-  const auto [lowest, highest] = std::minmax_element(s.x.begin(), s.x.end());
+  const auto [lowest_particle, highest_particle] = std::minmax_element(s.x.begin(), s.x.end());
   const SceneParams& scene = snapshot.scene.params();
-  const riemann::Solver solver({scene.left.rho, scene.left.v, scene.left.p},
-                               {scene.right.rho, scene.right.v, scene.right.p}, scene.gamma);
-  Profile exact;
-  exact.x = linear_grid(*lowest, *highest, points);
-  for (const double x : exact.x) {
-    const riemann::State st = solver.sample(x, scene.x0, snapshot.time);
-    exact.rho.push_back(st.rho);
-    exact.v.push_back(st.v);
-    exact.p.push_back(st.p);
-    exact.u.push_back(riemann::specific_internal_energy(st, scene.gamma));
+  const double lowest = std::min(*lowest_particle, scene.xmin);
+  const double highest = std::max(*highest_particle, scene.xmax);
+  Profile out;
+  if (solution.nodes.empty()) {
+    out.x = linear_grid(lowest, highest, points);
+  } else {
+    const auto first = std::lower_bound(solution.nodes.begin(), solution.nodes.end(), lowest);
+    const auto last = std::upper_bound(first, solution.nodes.end(), highest);
+    out.x.assign(first, last);
   }
-  return exact;
+  for (const double x : out.x) {
+    const SolutionValues at = solution.at(x);
+    out.rho.push_back(at.rho);
+    out.v.push_back(at.v);
+    out.p.push_back(at.p);
+    out.u.push_back(at.u);
+  }
+  return out;
 }
 
 InputKind classify_input(std::istream& in) {

@@ -1,5 +1,6 @@
 // Plot-ready data for `sphtube plot-data`: the SPH profiles of a snapshot
-// beside the exact Riemann solution of its scene at its time, and the error,
+// beside the solution `compare` measures it against (scene_solution: exact,
+// linear wave or stored reference) at its time, and the error,
 // particle count and wall time of several runs (the work-precision diagram).
 // Formatting (data blocks, gnuplot scripts) is the command's business.
 #pragma once
@@ -11,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "sphtube/compare.hpp"
 #include "sphtube/snapshot.hpp"
 
 namespace sphtube {
@@ -31,12 +33,16 @@ Profile sph_profile(const Snapshot& snapshot);
 // the grid of `sphtube riemann --xmin a --xmax b --points N`.
 std::vector<double> linear_grid(double a, double b, std::size_t points);
 
-// The exact solution of the snapshot's scene (scene.gamma, domain.x0, the
-// left and right states) at the snapshot's time, on linear_grid over the
-// particles' x range; u = p / ((gamma - 1) rho). Throws ConfigError when the
-// snapshot has fewer than two particles, points < 2, or when the solver
-// rejects the scene's states (riemann::Solver's rules).
-Profile exact_profile(const Snapshot& snapshot, std::size_t points);
+// `solution` (scene_solution of the snapshot) at points a line through them
+// draws it by, over the tube: from the lower of domain.xmin and the lowest
+// particle x to the higher of domain.xmax and the highest (a rarefied
+// state, as LeBlanc's, may hold hardly a particle; open ends let particles
+// out). A solution with nodes (a stored reference) at its nodes in that
+// range, where a line is exactly what compare interpolates; any other on
+// linear_grid over it. The values are solution.at(x), the very numbers
+// compare measures against. Throws ConfigError when the snapshot has fewer
+// than two particles or points < 2.
+Profile solution_profile(const Snapshot& snapshot, const SceneSolution& solution, std::size_t points);
 
 // What an input of plot-data holds, told from its first line that is neither
 // blank nor a '#' comment.
