@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A report table for the work-precision diagram: Sod (or SCENE) at a few
 # particle counts through init | run | compare, one row per run, in the
-# format `sphtube plot-data` reads (and a later `sweep` will write):
+# format `sphtube plot-data` reads (`sphtube sweep` writes these columns and more):
 #   variant,n,steps,wall_seconds,ns_per_particle_step,L1_rho,L1_v,L1_p,L1_u
 #   scripts/work-precision.sh [SCENE [N...]] | sphtube plot-data --gnuplot | gnuplot > wp.png
 # VARIANT names the curve (default: the scene); extra `init --set` options go
