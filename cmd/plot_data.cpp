@@ -541,7 +541,8 @@ double axis_value(const RunRecord& run, const RunAxis& axis) { return axis.colum
 
 // A slope's two ends, "x e" rows, along the first curve with the field:
 // from its first run (its smallest n) at (x0, e0), e = e0 (x / x0)^(-order /
-// cost exponent), to its last run's x; empty without two such runs.
+// cost exponent), to its last run's x (a wall time, under load, need not
+// grow with n); empty without two such runs apart.
 std::string slope_rows(const std::vector<Curve>& all, const std::string& field, const RunAxis& axis, double order) {
   for (const auto& curve : all) {
     std::vector<std::pair<double, double>> points;  // x, L1
@@ -551,8 +552,8 @@ std::string slope_rows(const std::vector<Curve>& all, const std::string& field, 
     }
     if (points.empty()) continue;
     const auto [x0, e0] = points.front();
-    const double x1 = std::max_element(points.begin(), points.end())->first;
-    if (!(x1 > x0)) return {};
+    const double x1 = points.back().first;
+    if (x1 == x0) return {};
     std::string rows;
     for (const double x : {x0, x1}) {
       append_double(rows, x);
