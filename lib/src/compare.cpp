@@ -162,7 +162,7 @@ SceneSolution scene_solution(const Snapshot& snapshot) {
   const SceneParams& p = snapshot.scene.params();
   if (is_riemann_problem(p)) {
     const riemann::Solver solver({p.left.rho, p.left.v, p.left.p}, {p.right.rho, p.right.v, p.right.p}, p.gamma);
-    return {SceneSolution::Kind::kExactRiemann, "the exact Riemann solution", "exact",
+    return {"the exact Riemann solution", "exact",
             [solver, x0 = p.x0, time = snapshot.time, gamma = p.gamma](double x) {
               const riemann::State st = solver.sample(x, x0, time);
               return SolutionValues{st.rho, st.v, st.p, riemann::specific_internal_energy(st, gamma)};
@@ -170,7 +170,7 @@ SceneSolution scene_solution(const Snapshot& snapshot) {
             {}};
   }
   if (p.perturb.kind == PerturbKind::kAcoustic && p.perturb.region == PerturbRegion::kAll && !p.x1)
-    return {SceneSolution::Kind::kLinearWave, "the linear sound wave", "linear wave", linear_wave(snapshot), {}};
+    return {"the linear sound wave", "linear wave", linear_wave(snapshot), {}};
   if (const ReferenceSolution* ref = find_reference(p.name)) {
     if (ref->csv[0] == '\0')
       throw ConfigError("scene '" + p.name + "': its reference solution was not built in (run scripts/make-reference.sh)");
@@ -181,7 +181,7 @@ SceneSolution scene_solution(const Snapshot& snapshot) {
       throw ConfigError("scene '" + p.name + "': the reference solution is at t = " + format_double(reference->time) +
                         ", the snapshot at t = " + format_double(snapshot.time));
     std::vector<double> nodes = reference->particles.x;
-    return {SceneSolution::Kind::kReference, "the reference solution of " + p.name, "reference",
+    return {"the reference solution of " + p.name, "reference",
             [reference](double x) { return interpolate(reference->particles, x); }, std::move(nodes)};
   }
   throw ConfigError("scene '" + p.name + "' has no exact or reference solution; compare it against a snapshot");

@@ -42,8 +42,6 @@ struct SolutionValues {
 // The solution of a snapshot's scene at the snapshot's time: what
 // compare_to_exact measures against and plot-data draws, one function for both.
 struct SceneSolution {
-  enum class Kind { kExactRiemann, kLinearWave, kReference };
-  Kind kind;
   // For reports: "the exact Riemann solution", "the linear sound wave",
   // "the reference solution of NAME".
   std::string against;
