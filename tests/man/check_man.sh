@@ -150,7 +150,9 @@ check_scene_keys() {
   [ "$count" -gt 0 ] || fail "no scene keys found in 'sphtube init --help'"
   # The other way: each '.B section.key " (default)"' item of the page.
   while IFS= read -r key; do
-    printf '%s\n' "${keys[@]}" | grep -qxF "$key" || fail "$page: documents key $key, which 'sphtube init --help' lacks"
+    # A here-string, not a pipe: grep -q exits at the first match, and
+    # printf's SIGPIPE then fails the pipe under pipefail.
+    grep -qxF -- "$key" <<<"$(printf '%s\n' "${keys[@]}")" || fail "$page: documents key $key, which 'sphtube init --help' lacks"
   done < <(grep -oE '^\.B [a-z_]+\.[a-z_0-9]+ " \(' <<<"$text" | cut -d' ' -f2)
 }
 
@@ -179,7 +181,7 @@ example_blocks() {
 skip_reason() {
   local script=$1 binary=$2 word
   for word in $(grep -oE 'sphtube( -[a-z-]+)* [a-z][a-z-]*' <<<"$script" | awk '{print $NF}' | sort -u); do
-    commands "$binary" | grep -qx "$word" || { echo "needs 'sphtube $word', not in this build's command table"; return; }
+    grep -qx -- "$word" <<<"$(commands "$binary")" || { echo "needs 'sphtube $word', not in this build's command table"; return; }
   done
   for word in gnuplot ncdump python3; do
     if grep -qE "(^|[|;&] *)$word( |\$)" <<<"$script" && ! command -v "$word" >/dev/null; then
@@ -187,7 +189,7 @@ skip_reason() {
       return
     fi
   done
-  if grep -qE '\.nc( |$)' <<<"$script" && ! { commands "$binary" | grep -qx plugins && "$binary" plugins 2>/dev/null | grep -q 'netcdf'; }; then
+  if grep -qE '\.nc( |$)' <<<"$script" && ! { grep -qx plugins <<<"$(commands "$binary")" && grep -q 'netcdf' <<<"$("$binary" plugins 2>/dev/null)"; }; then
     echo "needs the netCDF plugin, not in this build"
   fi
 }
