@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
 #include <unistd.h>
@@ -39,8 +40,28 @@ void print_help(const std::string& usage, const std::string& description, const 
   if (!epilog.empty()) std::cout << "\n" << epilog;
 }
 
+namespace {
+
+// The time a history line records: now, or SOURCE_DATE_EPOCH when it is
+// set (the reproducible-builds.org convention that Debian's tools follow),
+// so that one pipeline run twice writes the same bytes. A malformed value
+// is an error, as the convention asks.
+std::time_t history_time() {
+  const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
+  if (!epoch || !*epoch) return std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  const std::string text = epoch;
+  constexpr double kMaxEpoch = 253402300799.0;  // 9999-12-31T23:59:59Z, the last time the stamp can show
+  const auto seconds = parse_double(text);
+  if (text.find_first_not_of("0123456789") != std::string::npos || !seconds || *seconds > kMaxEpoch)
+    throw ConfigError("SOURCE_DATE_EPOCH: '" + text + "' is not a whole number of seconds since 1970 (at most " +
+                     format_double(kMaxEpoch) + ")");
+  return static_cast<std::time_t>(*seconds);
+}
+
+}  // namespace
+
 std::string history_line(const Context& ctx) {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  const std::time_t now = history_time();
   std::tm utc{};
   gmtime_r(&now, &utc);
   char stamp[32];

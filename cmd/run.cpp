@@ -148,6 +148,8 @@ int cmd_run(const Context& ctx, const Args& args) {
        "override a key of the snapshot's scene, e.g. --set viscosity.alpha=0.5 (repeatable)")
       ("threads", po::value<int>()->default_value(1),
        "threads for the run's particle loops (results differ from one thread's in the last bits)")
+      ("no-timing", "leave wall_seconds and ns_per_particle_step out of the output, so that it depends on the "
+                    "input alone (with SOURCE_DATE_EPOCH or --no-history: the same bytes every time)")
       ("checkpoint-every", po::value<double>(),
        "keep the latest state every DT of simulated time in a snapshot beside -o FILE (FILE.checkpoint.EXT), "
        "removed when the run ends")
@@ -159,7 +161,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   const auto vm = parse_options(args, options, positional);
   if (vm.count("help")) {
     print_help("sphtube run [FILE|-] [--t-end T] [--every DT] [--set section.key=value ...] [--threads N]\n"
-               "       [-o FILE|-] [--checkpoint-every DT] [--format NAME] [--snapshot K | --time T]",
+               "       [-o FILE|-] [--checkpoint-every DT] [--no-timing] [--format NAME] [--snapshot K | --time T]",
                "Reads a snapshot (the last of a stream, or the one chosen), evolves it with the scheme of its\n"
                "scene to the end time and writes the final snapshot, and one every DT if asked. The output\n"
                "metadata records steps, wall_seconds, ns_per_particle_step and the relative energy and momentum drift. If the\n"
@@ -224,6 +226,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   // Mass, momentum and energy depend only on m, v and u, which the density
   // pass does not change: the input's totals are the run's initial totals.
   const Totals initial = totals_of(snapshot.particles);
+  const bool timing = !vm.count("no-timing");
   auto snapshot_of = [&](const ParticleState& state, const LastPass& last, double time, long step,
                          const char* status) {
     Snapshot out = snapshot;
@@ -236,9 +239,12 @@ int cmd_run(const Context& ctx, const Args& args) {
     const Totals now = totals_of(state);
     out.set_info("status", status);
     out.set_info("steps", std::to_string(steps));
-    out.set_info("wall_seconds", format_double(seconds));
-    out.set_info("ns_per_particle_step",
-                 format_double(steps > 0 ? seconds * 1e9 / (static_cast<double>(steps) * static_cast<double>(n)) : 0.0));
+    if (timing) {
+      out.set_info("wall_seconds", format_double(seconds));
+      out.set_info("ns_per_particle_step", format_double(steps > 0 ? seconds * 1e9 / (static_cast<double>(steps) *
+                                                                                      static_cast<double>(n))
+                                                                    : 0.0));
+    }
     // Relative drifts: energy against |E0|, momentum against sum m |v|.
     out.set_info("energy_drift", format_double((now.energy - initial.energy) / std::abs(initial.energy)));
     // Momentum less what the walls and frozen ends gave, against sum m |v|.

@@ -6,6 +6,7 @@
 #include "shell.hpp"
 #include "sphtube/text.hpp"
 
+using sphtube::test::contains;
 using sphtube::test::count_lines;
 using sphtube::test::Scratch;
 
@@ -316,4 +317,26 @@ TEST_CASE("sweep writes a work-precision table with observed orders", "[cli]") {
   REQUIRE(once.status == 0);
   CHECK(thrice.out == once.out);
   CHECK(s.sh("SPHTUBE sweep --n 100 --repeat 0").status == 2);
+}
+
+TEST_CASE("SOURCE_DATE_EPOCH and run --no-timing make a pipeline write the same bytes twice", "[cli]") {
+  Scratch s;
+  // One second apart, so that a clock or a timing in the output would show.
+  const std::string pipeline =
+      "SOURCE_DATE_EPOCH=1700000000 SPHTUBE init -n 80 | SOURCE_DATE_EPOCH=1700000000 SPHTUBE -q run --no-timing "
+      "--every 0.1 ";
+  REQUIRE(s.sh("mkdir a b && (cd a && " + pipeline + "> r.csv && " + pipeline + "-o r.nc) && sleep 1.1 && (cd b && " +
+               pipeline + "> r.csv && " + pipeline + "-o r.nc)")
+              .status == 0);
+  const std::string csv = Scratch::read(s.path("a/r.csv"));
+  CHECK(contains(csv, "# history = 2023-11-14T22:13:20Z: "));
+  CHECK(!contains(csv, "wall_seconds"));
+  CHECK(!contains(csv, "ns_per_particle_step"));
+  CHECK(csv == Scratch::read(s.path("b/r.csv")));
+  CHECK(Scratch::read(s.path("a/r.nc")) == Scratch::read(s.path("b/r.nc")));
+  const auto r = s.sh("SOURCE_DATE_EPOCH=soon SPHTUBE init -n 10");
+  CHECK(r.status == 1);
+  CHECK(r.err == "sphtube init: error: SOURCE_DATE_EPOCH: 'soon' is not a whole number of seconds since 1970 (at most "
+                 "253402300799)\n");
+  CHECK(s.sh("SOURCE_DATE_EPOCH= SPHTUBE init -n 10 | grep -c '^# history = 20'").out == "1\n");
 }
