@@ -1,10 +1,14 @@
 // netCDF snapshots (docs/INTERFACES.md, netCDF): one file holds a run. Dimensions
 // time (unlimited) and particle; double time(time); each particle field
 // (time, particle) with long_name, units and coordinates; per snapshot also
-// step(time) and run_info(time) (the run statistics as "key = value" lines).
-// Global attributes Conventions = "CF-1.8", title, source, history (one line
-// per entry, oldest first, a derived file appending its own) and every scene
-// key under its own name, so the file reads back as the CSV stream does.
+// step(time) and each run statistic as a variable of its own over time
+// (double, or string where its value is text, as status). Global attributes
+// Conventions = "CF-1.8", title, source, history (one line per entry, oldest
+// first, a derived file appending its own) and every scene key, its section
+// joined by '_' (scene_gamma), since CF names hold letters, digits and
+// underscores; so the file reads back as the CSV stream does. Layout 1 (the
+// statistics as "key = value" lines in run_info(time), scene keys with a
+// '.') is still read.
 // netCDF-4 (HDF5) for chunking (1, N), Fletcher-32 checksums and optional
 // deflate. The C API is
 // used directly: every call is checked and reported with nc_strerror.
@@ -24,10 +28,11 @@ namespace {
 constexpr const char* kTimeDim = "time";
 constexpr const char* kParticleDim = "particle";
 constexpr const char* kStepVar = "step";
-constexpr const char* kInfoVar = "run_info";
+constexpr const char* kInfoVar = "run_info";  // layout 1
 constexpr const char* kConventions = "CF-1.8";
 constexpr const char* kFormatAttribute = "sphtube_netcdf_format";
-constexpr const char* kFormatVersion = "1";  // of this layout
+constexpr const char* kFormatVersion = "2";  // of this layout
+constexpr const char* kFirstFormatVersion = "1";
 constexpr int kMaxDeflate = 9;               // zlib's highest level
 constexpr double kDeflateMaxRatio = 1032.0;  // deflate's best compression (see Reader)
 // Byte shuffling before deflate groups the exponent bytes of the doubles,
@@ -57,6 +62,28 @@ const std::map<std::string, std::string>& long_names() {
 bool is_layout_attribute(const std::string& name) {
   return name == "Conventions" || name == "title" || name == "source" || name == "history" ||
          name == kFormatAttribute;
+}
+
+// A scene key as a CF attribute name: "viscosity.alpha_min" is
+// "viscosity_alpha_min". No section has a '_', so the first one splits it
+// back.
+std::string attribute_name(const std::string& key) {
+  std::string name = key;
+  if (const auto dot = name.find('.'); dot != std::string::npos) name[dot] = '_';
+  return name;
+}
+std::string scene_key(const std::string& attribute) {
+  std::string key = attribute;
+  if (const auto underscore = key.find('_'); underscore != std::string::npos) key[underscore] = '.';
+  return key;
+}
+
+// A name CF allows: a letter, then letters, digits and underscores.
+bool cf_name(const std::string& name) {
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  return !name.empty() && letter(name[0]) &&
+         std::all_of(name.begin(), name.end(), [&](char c) { return letter(c) || digit(c) || c == '_'; });
 }
 
 // Throws the failure of a netCDF call, with its nc_strerror text.
@@ -125,18 +152,16 @@ class Writer {
     const std::size_t one[] = {1, particles_};
     double time = 0;
     long long step = 0;
-    std::string info;
     for (std::size_t m = 0; m < s.n_meta; ++m) {
       const auto& meta = s.meta[m];
       if (meta.kind == SPHTUBE_META_TIME) time = parse_double(meta.value).value_or(0.0);
       if (meta.kind == SPHTUBE_META_STEP) step = static_cast<long long>(parse_double(meta.value).value_or(0.0));
-      if (meta.kind == SPHTUBE_META_INFO) info += std::string(meta.key) + " = " + meta.value + "\n";
     }
     const int id = file_.id();
     nc_check(nc_put_vara_double(id, time_var_, at, one, &time), "cannot write the time of '" + path_ + "'");
     nc_check(nc_put_vara_longlong(id, step_var_, at, one, &step), "cannot write the step of '" + path_ + "'");
-    const char* info_text = info.c_str();
-    nc_check(nc_put_vara_string(id, info_var_, at, one, &info_text), "cannot write run_info of '" + path_ + "'");
+    for (std::size_t m = 0; m < s.n_meta; ++m)
+      if (s.meta[m].kind == SPHTUBE_META_INFO) write_info(s, s.meta[m].key, s.meta[m].value, k);
     for (std::size_t c = 0; c < s.n_fields; ++c)
       nc_check(nc_put_vara_double(id, field_vars_[c], at, one, s.fields[c].values),
                std::string("cannot write '") + s.fields[c].name + "' to '" + path_ + "'");
@@ -150,6 +175,43 @@ class Writer {
   }
 
  private:
+  // A run statistic: its variable over time, defined where it first
+  // appears (a double if its value is a number then, else a string); a
+  // snapshot without it leaves the fill value, which reads as no entry.
+  void write_info(const sphtube_snapshot& s, const std::string& key, const std::string& value, std::size_t k) {
+    const int id = file_.id();
+    auto it = info_vars_.find(key);
+    if (it == info_vars_.end()) {
+      bool taken = key == kTimeDim || key == kStepVar || key == kParticleDim;
+      for (std::size_t c = 0; c < s.n_fields; ++c) taken = taken || key == s.fields[c].name;
+      if (!cf_name(key) || taken)
+        fail_config("cannot store the metadata entry '" + key + "' in netCDF: " +
+                    (taken ? "a variable has that name" : "a netCDF name is a letter, then letters, digits and '_'"));
+      const auto number = parse_double(value);
+      const bool numeric = number && std::isfinite(*number);
+      int var = -1;
+      nc_check(nc_redef(id), "cannot add '" + key + "' to '" + path_ + "'");
+      nc_check(nc_def_var(id, key.c_str(), numeric ? NC_DOUBLE : NC_STRING, 1, &time_dim_, &var),
+               "cannot define '" + key + "' in '" + path_ + "'");
+      put_text(id, var, "long_name", "run statistic " + key, path_);
+      if (numeric) put_text(id, var, "units", kDimensionless, path_);
+      nc_check(nc_enddef(id), "cannot add '" + key + "' to '" + path_ + "'");
+      it = info_vars_.emplace(key, InfoVar{var, numeric}).first;
+    }
+    const std::size_t at[] = {k};
+    const std::size_t one[] = {1};
+    if (it->second.numeric) {
+      const auto number = parse_double(value);
+      if (!number || !std::isfinite(*number))
+        fail_config("a netCDF file holds one run: '" + key + "' of snapshot " + std::to_string(k) + " is '" + value +
+                    "', not a number as before");
+      nc_check(nc_put_vara_double(id, it->second.var, at, one, &*number), "cannot write '" + key + "' of '" + path_ + "'");
+    } else {
+      const char* text = value.c_str();
+      nc_check(nc_put_vara_string(id, it->second.var, at, one, &text), "cannot write '" + key + "' of '" + path_ + "'");
+    }
+  }
+
   // The run-wide part of a snapshot: what becomes global attributes.
   static std::string run_signature(const sphtube_snapshot& s) {
     std::string out;
@@ -180,6 +242,7 @@ class Writer {
     const std::string& where = temp_->path();
     int time_dim = -1, particle_dim = -1;
     nc_check(nc_def_dim(id, kTimeDim, NC_UNLIMITED, &time_dim), "cannot define the time dimension in '" + where + "'");
+    time_dim_ = time_dim;
     nc_check(nc_def_dim(id, kParticleDim, particles_, &particle_dim),
              "cannot define the particle dimension in '" + where + "'");
     nc_check(nc_def_var(id, kTimeDim, NC_DOUBLE, 1, &time_dim, &time_var_), "cannot define time in '" + where + "'");
@@ -187,8 +250,6 @@ class Writer {
     put_text(id, time_var_, "units", kDimensionless, where);
     nc_check(nc_def_var(id, kStepVar, NC_INT64, 1, &time_dim, &step_var_), "cannot define step in '" + where + "'");
     put_text(id, step_var_, "long_name", "time step number", where);
-    nc_check(nc_def_var(id, kInfoVar, NC_STRING, 1, &time_dim, &info_var_), "cannot define run_info in '" + where + "'");
-    put_text(id, info_var_, "long_name", "run statistics of the snapshot, 'key = value' lines", where);
 
     const int dims[] = {time_dim, particle_dim};
     // One snapshot of one field per chunk: a reader of one snapshot touches
@@ -225,7 +286,8 @@ class Writer {
     put_text(id, NC_GLOBAL, "history", history, where);
     put_text(id, NC_GLOBAL, kFormatAttribute, kFormatVersion, where);
     for (std::size_t m = 0; m < s.n_meta; ++m)
-      if (s.meta[m].kind == SPHTUBE_META_SCENE) put_text(id, NC_GLOBAL, s.meta[m].key, s.meta[m].value, where);
+      if (s.meta[m].kind == SPHTUBE_META_SCENE)
+        put_text(id, NC_GLOBAL, attribute_name(s.meta[m].key), s.meta[m].value, where);
     nc_check(nc_enddef(id), "cannot finish the definitions of '" + where + "'");
   }
 
@@ -235,8 +297,13 @@ class Writer {
   NcFile file_;
   std::size_t particles_ = 0, count_ = 0;
   std::string signature_;
-  int time_var_ = -1, step_var_ = -1, info_var_ = -1;
+  int time_dim_ = -1, time_var_ = -1, step_var_ = -1;
   std::vector<int> field_vars_;
+  struct InfoVar {
+    int var;
+    bool numeric;
+  };
+  std::map<std::string, InfoVar> info_vars_;
 };
 
 class Reader {
@@ -251,8 +318,10 @@ class Reader {
     const std::string layout = text_attribute(NC_GLOBAL, kFormatAttribute);
     if (layout.empty())
       fail(std::string("not a sphtube snapshot file (no global attribute '") + kFormatAttribute + "')");
-    if (layout != kFormatVersion)
-      fail("unknown sphtube netCDF layout '" + layout + "' (this sphtube reads " + kFormatVersion + ")");
+    if (layout != kFormatVersion && layout != kFirstFormatVersion)
+      fail("unknown sphtube netCDF layout '" + layout + "' (this sphtube reads " + kFirstFormatVersion + " and " +
+           kFormatVersion + ")");
+    first_layout_ = layout == kFirstFormatVersion;
     time_dim_ = dimension(kTimeDim, snapshots_);
     particle_dim_ = dimension(kParticleDim, particles_);
     // The dimensions are checked against the file before anything of their
@@ -268,7 +337,10 @@ class Reader {
            " particles, more than a file of " + std::to_string(info.st_size) + " bytes can hold");
     time_var_ = variable(kTimeDim, NC_DOUBLE, {time_dim_});
     step_var_ = variable(kStepVar, NC_INT64, {time_dim_});
-    info_var_ = variable(kInfoVar, NC_STRING, {time_dim_});
+    if (first_layout_)
+      info_var_ = variable(kInfoVar, NC_STRING, {time_dim_});
+    else
+      find_info_vars();
     time_fill_ = fill_value(time_var_);
     for (const auto& spec : specs_) {
       // An optional field the file lacks is returned without values.
@@ -290,10 +362,6 @@ class Reader {
     nc_check(nc_get_vara_double(id, time_var_, at, one, &time), name_ + ": cannot read time", SPHTUBE_INPUT_ERROR);
     if (time_fill_ && time == *time_fill_) fail("time[" + std::to_string(k) + "]: never written (the fill value)");
     nc_check(nc_get_vara_longlong(id, step_var_, at, one, &step), name_ + ": cannot read step", SPHTUBE_INPUT_ERROR);
-    char* info = nullptr;
-    nc_check(nc_get_vara_string(id, info_var_, at, one, &info), name_ + ": cannot read run_info", SPHTUBE_INPUT_ERROR);
-    const std::string info_text = info ? info : "";
-    nc_free_string(1, &info);
 
     keys_ = global_keys_;
     values_ = global_values_;
@@ -304,15 +372,10 @@ class Reader {
     add("time", format_double(time));
     add("step", std::to_string(step));
     add("particles", std::to_string(particles_));
-    std::string_view info_lines = info_text;  // "key = value" lines, each ending in '\n'
-    if (!info_lines.empty() && info_lines.back() == '\n') info_lines.remove_suffix(1);
-    if (!info_lines.empty())
-      for (const auto line : sphtube::split(info_lines, '\n')) {
-        const auto entry = sphtube::split_key_value(line);
-        if (!entry)
-          fail("run_info of snapshot " + std::to_string(k) + ": '" + std::string(line) + "' is not 'key = value'");
-        add(std::string(entry->first), std::string(entry->second));
-      }
+    if (first_layout_)
+      add_info_lines(k, add);
+    else
+      add_info_vars(k, add);
 
     columns_.assign(specs_.size(), {});
     for (std::size_t c = 0; c < specs_.size(); ++c) {
@@ -359,6 +422,69 @@ class Reader {
     nc_check(nc_inq_dimlen(file_.id(), dim, &length), name_ + ": cannot read the dimension '" + name + "'",
              SPHTUBE_INPUT_ERROR);
     return dim;
+  }
+
+  // Layout 1: the statistics of snapshot k as "key = value" lines.
+  template <class Add>
+  void add_info_lines(std::size_t k, const Add& add) const {
+    const std::size_t at[] = {k};
+    const std::size_t one[] = {1};
+    char* info = nullptr;
+    nc_check(nc_get_vara_string(file_.id(), info_var_, at, one, &info), name_ + ": cannot read run_info",
+             SPHTUBE_INPUT_ERROR);
+    const std::string info_text = info ? info : "";
+    nc_free_string(1, &info);
+    std::string_view info_lines = info_text;  // "key = value" lines, each ending in '\n'
+    if (!info_lines.empty() && info_lines.back() == '\n') info_lines.remove_suffix(1);
+    if (!info_lines.empty())
+      for (const auto line : sphtube::split(info_lines, '\n')) {
+        const auto entry = sphtube::split_key_value(line);
+        if (!entry)
+          fail("run_info of snapshot " + std::to_string(k) + ": '" + std::string(line) + "' is not 'key = value'");
+        add(std::string(entry->first), std::string(entry->second));
+      }
+  }
+
+  // Every variable over time alone but time and step is a statistic, in
+  // the order the writer defined them.
+  void find_info_vars() {
+    int count = 0;
+    nc_check(nc_inq_nvars(file_.id(), &count), name_ + ": cannot count the variables", SPHTUBE_INPUT_ERROR);
+    for (int var = 0; var < count; ++var) {
+      char name[NC_MAX_NAME + 1] = "";
+      nc_type type = NC_NAT;
+      int ndims = 0;
+      int dims[NC_MAX_VAR_DIMS];
+      nc_check(nc_inq_var(file_.id(), var, name, &type, &ndims, dims, nullptr), name_ + ": cannot read a variable",
+               SPHTUBE_INPUT_ERROR);
+      const std::string key = name;
+      if (ndims != 1 || dims[0] != time_dim_ || key == kTimeDim || key == kStepVar) continue;
+      if (type != NC_DOUBLE && type != NC_STRING) fail("variable '" + key + "' is neither double nor string");
+      info_vars_.push_back({key, var, type == NC_DOUBLE, type == NC_DOUBLE ? fill_value(var) : std::nullopt});
+    }
+  }
+
+  // The statistics snapshot k has (a fill value or an empty string: none).
+  template <class Add>
+  void add_info_vars(std::size_t k, const Add& add) const {
+    const std::size_t at[] = {k};
+    const std::size_t one[] = {1};
+    for (const auto& info : info_vars_) {
+      if (info.numeric) {
+        double value = 0;
+        nc_check(nc_get_vara_double(file_.id(), info.var, at, one, &value), name_ + ": cannot read '" + info.name + "'",
+                 SPHTUBE_INPUT_ERROR);
+        if ((info.fill && value == *info.fill) || !std::isfinite(value)) continue;
+        add(info.name, format_double(value));
+      } else {
+        char* text = nullptr;
+        nc_check(nc_get_vara_string(file_.id(), info.var, at, one, &text), name_ + ": cannot read '" + info.name + "'",
+                 SPHTUBE_INPUT_ERROR);
+        const std::string value = text ? text : "";
+        nc_free_string(1, &text);
+        if (!value.empty()) add(info.name, value);
+      }
+    }
   }
 
   bool has_variable(const std::string& name) const {
@@ -408,7 +534,8 @@ class Reader {
       nc_type type = NC_NAT;
       nc_check(nc_inq_atttype(file_.id(), NC_GLOBAL, name, &type), name_ + ": cannot read an attribute type",
                SPHTUBE_INPUT_ERROR);
-      if (type == NC_CHAR && !is_layout_attribute(name)) add_global(name, text_attribute(NC_GLOBAL, name));
+      if (type == NC_CHAR && !is_layout_attribute(name))
+        add_global(first_layout_ ? std::string(name) : scene_key(name), text_attribute(NC_GLOBAL, name));
     }
   }
 
@@ -421,7 +548,16 @@ class Reader {
   std::vector<sphtube_field_spec> specs_;
   NcFile file_;
   std::size_t snapshots_ = 0, particles_ = 0, index_ = 0;
-  int time_dim_ = -1, particle_dim_ = -1, time_var_ = -1, step_var_ = -1, info_var_ = -1;
+  int time_dim_ = -1, particle_dim_ = -1, time_var_ = -1, step_var_ = -1;
+  bool first_layout_ = false;
+  int info_var_ = -1;  // layout 1's run_info
+  struct InfoVar {
+    std::string name;
+    int var;
+    bool numeric;
+    std::optional<double> fill;
+  };
+  std::vector<InfoVar> info_vars_;  // layout 2's statistics
   static constexpr int kNoVariable = -1;  // an optional field the file lacks
   std::vector<int> field_vars_;
   std::optional<double> time_fill_;

@@ -81,15 +81,37 @@ TEST_CASE("ncdump -h shows the CF attributes, the scene and the chunking", "[cli
        {"time = UNLIMITED ; // (1 currently)", "particle = 50 ;", "double time(time) ;", "double rho(time, particle) ;",
         "rho:long_name = \"density\" ;", "rho:units = \"1\" ;", "rho:coordinates = \"x\" ;",
         "rho:_ChunkSizes = 1, 50 ;", ":Conventions = \"CF-1.8\" ;", ":source = \"sphtube " SPHTUBE_VERSION "\" ;",
-        ":title = \"sphtube snapshots of the scene \\'sod\\'\" ;", ":scene.gamma = \"1.4\" ;",
-        ":scene.t_end = \"0.2\" ;"})  // the scene's own end time: --t-end does not rewrite it
+        ":title = \"sphtube snapshots of the scene \\'sod\\'\" ;", ":scene_gamma = \"1.4\" ;",
+        ":viscosity_alpha_min = \"0.1\" ;",
+        ":scene_t_end = \"0.2\" ;",  // the scene's own end time: --t-end does not rewrite it
+        // the run statistics as numbers over time, status as text
+        "double energy_drift(time) ;", "double steps(time) ;", "string status(time) ;",
+        "double dt_allowed(time) ;"})
     CHECK(contains(r.out, part));
+  CHECK_FALSE(contains(r.out, "run_info"));
+  CHECK_FALSE(contains(r.out, ":scene."));
   // history: init's line, then run's, newline separated.
   CHECK(std::regex_search(r.out, std::regex(":history = \"[0-9TZ:-]+: sphtube init --scene sod -n 50\\\\n"
                                             "[0-9TZ:-]+: sphtube -q run --t-end 0.01 -o run.nc\" ;")));
   CHECK_FALSE(contains(s.sh("ncdump -h run.nc | grep history; SPHTUBE convert run.nc -o c.nc --no-history && "
                             "ncdump -h c.nc | grep -c convert").out,
                        "convert"));
+}
+
+TEST_CASE("a netCDF file of the first layout still reads: dotted scene keys and run_info lines", "[cli][formats]") {
+  Scratch s;
+  // The first layout, made from today's by hand: scene attributes named
+  // section.key, the statistics as "key = value" lines in run_info(time).
+  const std::string sections = "scene|domain|left|right|third|perturb|particles|sph|viscosity|conductivity|time|"
+                               "output|compare";
+  REQUIRE(s.sh("SPHTUBE init -n 20 -o a.nc && ncdump a.nc | sed -E -e 's/^(\t\t:)(" + sections +
+               ")_/\\1\\2./' -e 's/sphtube_netcdf_format = \"2\"/sphtube_netcdf_format = \"1\"/' -e "
+               "'s/^(\tint64 step\\(time\\) ;)$/\\1\\n\tstring run_info(time) ;/' -e 's/^data:$/data:\\n\\n "
+               "run_info = \"steps = 7\\\\nstatus = ok\\\\n\" ;/' > old.cdl && ncgen -k nc4 -o old.nc old.cdl")
+              .status == 0);
+  REQUIRE(contains(Scratch::read(s.path("old.cdl")), ":viscosity.alpha_min = "));
+  const auto r = s.sh("SPHTUBE convert old.nc | grep -E '^# (viscosity.alpha_min|steps|status) = '");
+  CHECK(r.out == "# viscosity.alpha_min = 0.1\n# steps = 7\n# status = ok\n");
 }
 
 TEST_CASE("netCDF is never written to a pipe, and a failed write leaves nothing", "[cli][formats]") {
