@@ -14,6 +14,8 @@
 
 #include "commands.hpp"
 #include "sphtube/error.hpp"
+#include "sphtube/numbers.hpp"
+#include "sphtube/temp_file.hpp"
 #include "sphtube/text.hpp"
 #include "sphtube/simulation.hpp"
 #include "sphtube/snapshot.hpp"
@@ -133,6 +135,38 @@ class Checkpoint {
   double interval_, t_start_, next_;
 };
 
+// run --totals FILE: the conserved totals at the start and after every
+// step, one CSV row each under one header (pandas reads it as it is),
+// whole once the run ends, however it ends.
+class TotalsLog {
+ public:
+  explicit TotalsLog(const std::string& path) : file_(path) {
+    text_ = "time,step,mass,momentum,energy,boundary_impulse\n";
+  }
+  void add(double time, long step, const Totals& t, double boundary_impulse) {
+    for (const double value : {time, static_cast<double>(step), t.mass, t.momentum, t.energy}) {
+      append_double(text_, value);
+      text_ += ',';
+    }
+    append_double(text_, boundary_impulse);
+    text_ += '\n';
+    if (text_.size() >= kFlushBytes) flush();
+  }
+  void commit() {
+    flush();
+    file_.commit();
+  }
+
+ private:
+  static constexpr std::size_t kFlushBytes = 1 << 16;
+  void flush() {
+    file_.write_all(text_);
+    text_.clear();
+  }
+  TempFile file_;
+  std::string text_;
+};
+
 // A process stopped by signal N exits 128 + N (bash(1), EXIT STATUS).
 constexpr int kExitSignalBase = 128;
 
@@ -150,6 +184,8 @@ int cmd_run(const Context& ctx, const Args& args) {
        "threads for the run's particle loops (results differ from one thread's in the last bits)")
       ("no-timing", "leave wall_seconds and ns_per_particle_step out of the output, so that it depends on the "
                     "input alone (with SOURCE_DATE_EPOCH or --no-history: the same bytes every time)")
+      ("totals", po::value<std::string>(),
+       "write the mass, momentum, energy and boundary impulse at the start and after every step to FILE (CSV)")
       ("checkpoint-every", po::value<double>(),
        "keep the latest state every DT of simulated time in a snapshot beside -o FILE (FILE.checkpoint.EXT), "
        "removed when the run ends")
@@ -161,7 +197,8 @@ int cmd_run(const Context& ctx, const Args& args) {
   const auto vm = parse_options(args, options, positional);
   if (vm.count("help")) {
     print_help("sphtube run [FILE|-] [--t-end T] [--every DT] [--set section.key=value ...] [--threads N]\n"
-               "       [-o FILE|-] [--checkpoint-every DT] [--no-timing] [--format NAME] [--snapshot K | --time T]",
+               "       [-o FILE|-] [--checkpoint-every DT] [--totals FILE] [--no-timing] [--format NAME]\n"
+               "       [--snapshot K | --time T]",
                "Reads a snapshot (the last of a stream, or the one chosen), evolves it with the scheme of its\n"
                "scene to the end time and writes the final snapshot, and one every DT if asked. The output\n"
                "metadata records steps, wall_seconds, ns_per_particle_step and the relative energy and momentum drift. If the\n"
@@ -209,6 +246,12 @@ int cmd_run(const Context& ctx, const Args& args) {
       throw UsageError("--checkpoint-every " + format_double(interval) + " asks for more than " +
                        std::to_string(kMaxOutputs) + " checkpoints before t = " + format_double(t_end));
     checkpoint.emplace(checkpoint_path(output), interval, snapshot.time);
+  }
+  std::optional<TotalsLog> totals;
+  if (vm.count("totals")) {
+    const std::string path = vm["totals"].as<std::string>();
+    if (path == "-" || path == output) throw UsageError("--totals needs a file of its own, not '" + path + "'");
+    totals.emplace(path);
   }
   // --t-end stops this run early; the scene keeps its own end time, so that
   // `run --t-end T | run` goes on to it.
@@ -269,8 +312,13 @@ int cmd_run(const Context& ctx, const Args& args) {
   // The output is whole once committed: the checkpoint has done its job.
   auto commit = [&] {
     writer->commit();
+    if (totals) totals->commit();
     if (checkpoint) checkpoint->remove();
   };
+  auto log_totals = [&] {
+    if (totals) totals->add(sim->time(), sim->step_count(), sim->totals(), sim->boundary_impulse());
+  };
+  log_totals();
 
   ProgressBar bar(ctx.progress || (ctx.verbosity >= 0 && isatty(STDERR_FILENO)), snapshot.time, t_end);
   RunOptions opts;
@@ -279,6 +327,7 @@ int cmd_run(const Context& ctx, const Args& args) {
   opts.on_output = [&](const ParticleState&, double, long) { emit(current("ok")); };
   opts.on_step = [&](double t, long step) {
     bar.update(t, step);
+    log_totals();
     if (checkpoint && checkpoint->due(t)) checkpoint->write(current("checkpoint"), write_options(vm));
   };
   opts.on_failure = [&](const ParticleState& s, const LastPass& last, double t, long step) {

@@ -1,7 +1,10 @@
 // The real binary through real pipes: pipelines, usage and bad input.
 #include <catch2/catch.hpp>
 #include <regex>
+#include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "shell.hpp"
 #include "sphtube/text.hpp"
@@ -339,4 +342,32 @@ TEST_CASE("SOURCE_DATE_EPOCH and run --no-timing make a pipeline write the same 
   CHECK(r.err == "sphtube init: error: SOURCE_DATE_EPOCH: 'soon' is not a whole number of seconds since 1970 (at most "
                  "253402300799)\n");
   CHECK(s.sh("SOURCE_DATE_EPOCH= SPHTUBE init -n 10 | grep -c '^# history = 20'").out == "1\n");
+}
+
+TEST_CASE("run --totals writes the conserved totals at the start and after every step", "[cli]") {
+  Scratch s;
+  const auto r = s.sh("SPHTUBE init -n 100 | SPHTUBE -q run --totals totals.csv -o out.csv && "
+                      "sed -n 's/^# steps = //p' out.csv");
+  REQUIRE(r.status == 0);
+  const long steps = std::stol(r.out);
+  std::istringstream in(Scratch::read(s.path("totals.csv")));
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "time,step,mass,momentum,energy,boundary_impulse");
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) rows.push_back(sphtube::parse_double_list(line).values);
+  REQUIRE(static_cast<long>(rows.size()) == steps + 1);  // t = 0, then one a step
+  CHECK(rows.front()[0] == 0.0);
+  CHECK(rows.back()[0] == 0.2);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    INFO("row " << k);
+    REQUIRE(rows[k].size() == 6);
+    CHECK(rows[k][1] == static_cast<double>(k));
+    CHECK(rows[k][2] == rows[0][2]);  // mass, exactly
+    // Momentum less the walls' impulse: measured at most 2.2e-16.
+    CHECK(std::abs(rows[k][3] - rows[k][5]) < 1e-14);
+    // Energy: measured at most 2.1e-5 relative at n = 100.
+    CHECK(std::abs(rows[k][4] - rows[0][4]) < 1e-4 * rows[0][4]);
+  }
+  CHECK(s.sh("SPHTUBE init -n 50 | SPHTUBE run --totals -").status == 2);
 }
