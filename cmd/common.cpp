@@ -138,6 +138,9 @@ void add_output_options(po::options_description& options) {
       ("format", po::value<std::string>(), "output format (a plugin: csv, netcdf, ...; 'sphtube plugins' lists "
                                            "them); default: from the file's extension, else csv")
       ("deflate", po::value<int>(), "compress with zlib at this level, 1 to 9 (netcdf)")
+      ("fields", po::value<std::string>(),
+       "write only these columns, in this order, e.g. x,rho,p (for other programs: sphtube reads back only "
+       "snapshots with x,v,m,h,rho,u,p,cs)")
       ("no-history", "leave this command out of the output's history");
 }
 
@@ -145,6 +148,18 @@ WriteOptions write_options(const po::variables_map& vm) {
   WriteOptions out;
   if (vm.count("format")) out.format = vm["format"].as<std::string>();
   if (vm.count("deflate")) out.options.emplace_back("deflate", std::to_string(vm["deflate"].as<int>()));
+  if (vm.count("fields")) {
+    std::vector<std::string> known = snapshot_columns();
+    known.insert(known.end(), restart_columns().begin(), restart_columns().end());
+    for (const auto piece : split(vm["fields"].as<std::string>(), ',')) {
+      const std::string name(trim(piece));
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        throw UsageError("--fields: no column '" + name + "'" + did_you_mean(name, known));
+      if (std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end())
+        throw UsageError("--fields: '" + name + "' is named twice");
+      out.fields.push_back(name);
+    }
+  }
   return out;
 }
 

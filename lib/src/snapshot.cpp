@@ -135,8 +135,8 @@ std::shared_ptr<const FormatPlugin> guess_format(const std::string& path, std::u
 class PluginWriter final : public SnapshotWriter {
  public:
   PluginWriter(std::shared_ptr<const FormatPlugin> plugin, const std::string& path,
-               const std::vector<std::pair<std::string, std::string>>& options)
-      : plugin_(std::move(plugin)) {
+               const std::vector<std::pair<std::string, std::string>>& options, std::vector<std::string> fields)
+      : plugin_(std::move(plugin)), chosen_(std::move(fields)) {
     std::vector<sphtube_option> c_options;
     for (const auto& [key, value] : options) c_options.push_back({key.c_str(), value.c_str()});
     char error[kErrorSize] = "";
@@ -178,6 +178,13 @@ class PluginWriter final : public SnapshotWriter {
     const auto extra = restart_arrays(s);
     for (std::size_t c = 0; c < extra.size(); ++c)
       if (extra[c]->size() == s.particles.size()) fields.push_back({restart_columns()[c].c_str(), extra[c]->data()});
+    if (!chosen_.empty()) {
+      std::vector<sphtube_field> picked;
+      for (const auto& name : chosen_)
+        for (const auto& field : fields)
+          if (name == field.name) picked.push_back(field);
+      fields.swap(picked);
+    }
     const sphtube_snapshot view{"", 0, meta.data(), meta.size(), s.particles.size(), fields.data(), fields.size()};
     char error[kErrorSize] = "";
     check(*plugin_, plugin_->api().write(writer_, &view, error, sizeof error), error);
@@ -189,6 +196,7 @@ class PluginWriter final : public SnapshotWriter {
 
  private:
   std::shared_ptr<const FormatPlugin> plugin_;
+  std::vector<std::string> chosen_;  // WriteOptions::fields
   sphtube_writer* writer_ = nullptr;
 };
 
@@ -347,7 +355,7 @@ std::unique_ptr<SnapshotWriter> open_snapshot_writer(const std::string& path, co
   if (!plugin->can(SPHTUBE_CAN_WRITE)) throw ConfigError("the " + plugin->name() + " format cannot write snapshots");
   if (path == "-" && !plugin->can(SPHTUBE_CAN_WRITE_PIPE))
     throw ConfigError("the " + plugin->name() + " format cannot be written to stdout or a pipe: name a file with -o");
-  return std::make_unique<PluginWriter>(std::move(plugin), path, options.options);
+  return std::make_unique<PluginWriter>(std::move(plugin), path, options.options, options.fields);
 }
 
 std::unique_ptr<SnapshotReader> open_snapshot_reader(const std::string& path, const std::string& format) {

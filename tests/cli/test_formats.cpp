@@ -311,3 +311,22 @@ TEST_CASE("installed, the binary finds its plugins by the same relative path", "
   CHECK(contains(r.out, s.path("prefix").string() + "/"));
   CHECK(contains(r.out, "/sphtube/plugins/netcdf.so [read,write]"));
 }
+
+TEST_CASE("an output with --fields holds the columns named in their order in CSV and netCDF", "[cli][formats]") {
+  Scratch s;
+  auto r = s.sh("SPHTUBE init -n 20 --fields p,x,rho | grep -v '^#' | head -2");
+  REQUIRE(r.status == 0);
+  CHECK(r.out == "p,x,rho\n0.9999999999999997,0.013888888888888888,0.9999999999999998\n");
+  r = s.sh("SPHTUBE init -n 20 | SPHTUBE -q run --t-end 0.01 --fields x,dv_dt,alpha -o f.nc && "
+           "ncdump -h f.nc | grep -E '^\tdouble [a-z_]+\\(time, particle\\)'");
+  REQUIRE(r.status == 0);
+  CHECK(r.out == "\tdouble x(time, particle) ;\n\tdouble dv_dt(time, particle) ;\n");  // no switch: no alpha
+  r = s.sh("SPHTUBE init -n 20 --fields x,rh");
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "--fields: no column 'rh'; did you mean"));
+  CHECK(s.sh("SPHTUBE init -n 20 --fields x,x").status == 2);
+  // What sphtube writes for others it does not read back as a snapshot.
+  r = s.sh("SPHTUBE init -n 20 --fields x,rho | SPHTUBE run");
+  CHECK(r.status == 1);
+  CHECK(contains(r.err, "header lacks the column 'v'"));
+}

@@ -66,6 +66,9 @@ class SnapshotReader {
 struct WriteOptions {
   std::string format;
   std::vector<std::pair<std::string, std::string>> options;  // passed to the plugin ("deflate" = "4")
+  // The columns to write, in this order, where a snapshot has them; empty:
+  // all. Without all of snapshot_columns() sphtube cannot read it back.
+  std::vector<std::string> fields;
 };
 
 // Which snapshots of a stream to read: by index (0 is the first) or the one
