@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox  # plot-data tests render figures with it
   # tests/man: man --warnings renders every page, lexgrog reads its NAME
   man-db groff-base
+  parallel  # GNU parallel: the sweep tests run a plan with it (tests/cli/test_sweep.cpp)
 )
 
 missing=()
