@@ -20,6 +20,7 @@ add_executable(sphtube_tests
   cli/test_plot_data.cpp
   cli/test_safe_io.cpp
   cli/test_habits.cpp
+  cli/test_sweep.cpp
 )
 target_link_libraries(sphtube_tests PRIVATE sphtube_core sphtube_warnings Catch2::Catch2 spdlog::spdlog)
 target_compile_definitions(sphtube_tests PRIVATE
