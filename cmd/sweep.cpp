@@ -287,7 +287,8 @@ int cmd_sweep(const Context& ctx, const Args& args) {
   int modes = 0;
   for (const char* mode : {"plan", "one", "slurm", "collect"}) modes += vm.count(mode) ? 1 : 0;
   if (modes > 1) throw UsageError("--plan, --one, --slurm and --collect exclude each other");
-  if (!vm.count("one")) refuse(vm, "a sweep (only with --one)", {"output"});
+  if (!vm.count("one") && given(vm, "output"))
+    throw UsageError("--output is for --one only: the other modes write to stdout");
   if (vm.count("one") || vm.count("collect")) {
     const std::string mode = vm.count("one") ? "--one" : "--collect";
     for (const char* name : kSweepOptions) refuse(vm, mode + " (the plan says it)", {name});

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -332,7 +333,7 @@ std::string format_plan_line(const SweepRun& run) {
 }
 
 SweepRun parse_plan_line(std::string_view line) {
-  const auto words = split(line, ' ');
+  const auto words = split(trim(line), ' ');
   SweepRun run;
   run.id = std::string(words.front());
   bool has_n = false, has_variant = false, has_scene = false, has_version = false;
@@ -376,9 +377,10 @@ SweepRow run_planned(const SweepRun& run, const std::function<void(const Snapsho
   SweepRow row;
   row.variant = run.variant;
   row.n = run.n;
+  std::optional<Snapshot> snapshot;
   try {
     const Snapshot initial = make_initial_snapshot(scene);
-    Snapshot snapshot = initial;
+    snapshot = initial;
     // The same run `repeat` times (the same numbers each time: one thread
     // count, no timing in the physics), keeping the fastest wall time.
     for (int k = 0; k < run.repeat; ++k) {
@@ -386,9 +388,9 @@ SweepRow run_planned(const SweepRun& run, const std::function<void(const Snapsho
       RunOptions opts;
       opts.t_end = scene.params().t_end;
       opts.on_output = [&](const ParticleState& s, double t, long step) {
-        snapshot.particles = s;
-        snapshot.time = t;
-        snapshot.step = step;
+        snapshot->particles = s;
+        snapshot->time = t;
+        snapshot->step = step;
       };
       const RunReport report = sphtube::run(*sim, opts);
       row.steps = report.steps;
@@ -397,8 +399,7 @@ SweepRow run_planned(const SweepRun& run, const std::function<void(const Snapsho
         row.ns_per_particle_step = report.ns_per_particle_step;
       }
     }
-    row.comparison = compare_to_exact(snapshot, default_window(snapshot));
-    if (keep) keep(snapshot);
+    row.comparison = compare_to_exact(*snapshot, default_window(*snapshot));
   } catch (const ConfigError&) {
     throw;
   } catch (const Error& e) {
@@ -409,7 +410,11 @@ SweepRow run_planned(const SweepRun& run, const std::function<void(const Snapsho
     row.variant = run.variant;
     row.n = run.n;
     row.status = std::string("failed: ") + e.what();
+    return row;
   }
+  // Outside the try: a snapshot that cannot be written is an error of the
+  // sweep, not a failure of the run.
+  if (keep) keep(*snapshot);
   return row;
 }
 

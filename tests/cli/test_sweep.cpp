@@ -128,6 +128,20 @@ TEST_CASE("sweep --collect names a missing run and its rerun completes the table
   CHECK(untimed(s.sh("SPHTUBE sweep --collect study").out) == untimed(local.out));
 }
 
+TEST_CASE("sweep --collect names a failed run and keeps its row", "[cli][sweep]") {
+  Scratch s;
+  // Ten times the stable Courant factor, as the sweep test in test_cli.cpp.
+  const std::string sweep = "--n 200 --variant fine --variant wild:time.courant=3,time.force=0";
+  REQUIRE(s.sh("mkdir -p study/runs && SPHTUBE sweep " + sweep + " --plan > study/plan").status == 0);
+  REQUIRE(s.sh("parallel --will-cite -a study/plan SPHTUBE -q sweep --one {} > study/runs/all.csv").status == 0);
+  const auto collected = s.sh("SPHTUBE sweep --collect study");
+  CHECK(collected.status == 0);
+  CHECK(collected.err.rfind("sphtube sweep: run wild-n200 (plan line 2): failed: step ", 0) == 0);
+  CHECK(count_lines(collected.err) == 1);
+  CHECK(untimed(collected.out) == untimed(s.sh("SPHTUBE -q sweep " + sweep).out));
+  CHECK(contains(collected.out, "\nwild,200,0,0,0" + std::string(17, ',') + "failed: step "));
+}
+
 TEST_CASE("sweep --collect rejects results that do not belong to the plan", "[cli][sweep]") {
   Scratch s;
   REQUIRE(s.sh("mkdir -p study/runs && SPHTUBE sweep --n 100 --plan > study/plan").status == 0);
@@ -183,6 +197,13 @@ TEST_CASE("sweep --one runs a self-contained line and refuses a bad one", "[cli]
   r = s.sh("SPHTUBE sweep --one \"$(sed 's/n=100/n=1e400/' plan)\" -o out.csv");
   CHECK(r.status == 2);
   CHECK_FALSE(s.exists("out.csv"));
+  // A snapshot that cannot be written is an error, not a failed run, and
+  // no result is written.
+  REQUIRE(s.sh("mkdir -p keep/default-n100.csv").status == 0);
+  r = s.sh("SPHTUBE sweep --one \"$(cat plan)\" --snapshots keep -o out.csv");
+  CHECK(r.status == 1);
+  CHECK(r.err == "sphtube sweep: error: cannot open 'keep/default-n100.csv': Is a directory\n");
+  CHECK_FALSE(s.exists("out.csv"));
 }
 
 TEST_CASE("sweep refuses ids that would clash and options a mode does not take", "[cli][sweep]") {
@@ -200,7 +221,7 @@ TEST_CASE("sweep refuses ids that would clash and options a mode does not take",
       {"--one row --threads 2", "--threads cannot be used with --one (the plan says it)"},
       {"--plan --jobs 2", "--jobs cannot be used with --plan"},
       {"--slurm dir --snapshots keep", "--snapshots cannot be used with --slurm (its tasks keep them in DIR/snapshots)"},
-      {"--n 100 -o table.csv", "--output cannot be used with a sweep (only with --one)"},
+      {"--n 100 -o table.csv", "--output is for --one only: the other modes write to stdout"},
   };
   for (const auto& c : cases) {
     INFO(c.args);
