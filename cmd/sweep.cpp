@@ -131,9 +131,11 @@ std::string plan_text(const std::vector<SweepRun>& runs) {
 
 // The cost of a run in wall time is its particle-steps at a budget per
 // particle-step: sod runs at 136 ns per particle-step at n = 10^4 and 156
-// at 10^5 on one core (run's log line, docs/SCALING.md); five times that
-// leaves room for slower or busier nodes.
-constexpr double kBudgetNsPerParticleStep = 800.0;
+// at 10^5 alone on one core, and at 390 with two runs on two busy cores
+// (run's log line, sweep's table; docs/SCALING.md). With the margin of two
+// on the steps (estimate_cost) the request is five times what a run takes
+// alone.
+constexpr double kBudgetNsPerParticleStep = 400.0;
 // Slurm counts time in minutes; one more for starting and writing.
 constexpr double kSecondsPerMinute = 60.0;
 constexpr double kBytesPerMegabyte = 1e6;
@@ -154,22 +156,49 @@ std::string shell_quote(const std::string& text) {
   return out + "'";
 }
 
-std::string slurm_script(const std::vector<SweepRun>& runs, const std::string& dir) {
-  std::string estimates;
-  double most_seconds = 0.0, most_bytes = 0.0;
+// What one array task asks Slurm for, from its run's estimated cost.
+struct TaskRequest {
+  long minutes = 0;
+  long megabytes = 0;
+  bool operator==(const TaskRequest&) const = default;
+};
+
+// Each run's request, and a comment line per run with its estimate.
+std::vector<TaskRequest> task_requests(const std::vector<SweepRun>& runs, std::string& estimates) {
+  std::vector<TaskRequest> requests;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const RunCost cost = estimate_cost(runs[k]);
     const double particle_steps = cost.steps * static_cast<double>(runs[k].n) * runs[k].repeat;
     const double seconds = particle_steps * kBudgetNsPerParticleStep * 1e-9;
-    most_seconds = std::max(most_seconds, seconds);
-    most_bytes = std::max(most_bytes, cost.bytes);
+    requests.push_back({static_cast<long>(std::ceil(seconds / kSecondsPerMinute)) + 1,
+                        static_cast<long>(std::ceil(cost.bytes / kBytesPerMegabyte))});
     char line[160];
-    std::snprintf(line, sizeof line, "#   task %zu, %s: %.2g particle-steps, %.2g s, %.0f MB\n", k + 1,
-                  runs[k].id.c_str(), particle_steps, seconds, std::ceil(cost.bytes / kBytesPerMegabyte));
+    std::snprintf(line, sizeof line, "#   task %zu, %s: %.2g particle-steps, %.2g s, %ld MB\n", k + 1,
+                  runs[k].id.c_str(), particle_steps, seconds, requests.back().megabytes);
     estimates += line;
   }
-  const long minutes = static_cast<long>(std::ceil(most_seconds / kSecondsPerMinute)) + 1;
-  const long megabytes = static_cast<long>(std::ceil(most_bytes / kBytesPerMegabyte));
+  return requests;
+}
+
+// "1-3,7,9-12": the tasks (counted from 1) whose request is `request`.
+std::string array_of(const std::vector<TaskRequest>& requests, const TaskRequest& request) {
+  std::string out;
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    if (!(requests[k] == request) || (k > 0 && requests[k - 1] == request)) continue;
+    std::size_t last = k;
+    while (last + 1 < requests.size() && requests[last + 1] == request) ++last;
+    out += (out.empty() ? "" : ",") + std::to_string(k + 1) + (last > k ? "-" + std::to_string(last + 1) : "");
+  }
+  return out;
+}
+
+std::string slurm_script(const std::vector<SweepRun>& runs, const std::string& dir,
+                         const std::vector<TaskRequest>& requests, const std::string& estimates) {
+  TaskRequest most;
+  for (const auto& request : requests) {
+    most.minutes = std::max(most.minutes, request.minutes);
+    most.megabytes = std::max(most.megabytes, request.megabytes);
+  }
   const std::string binary = fs::read_symlink("/proc/self/exe").string();
   return "#!/bin/bash\n"
          "# A Slurm job array written by 'sphtube sweep --slurm' (sphtube " + std::string(version()) + "):\n"
@@ -179,15 +208,16 @@ std::string slurm_script(const std::vector<SweepRun>& runs, const std::string& d
          "#   sphtube sweep --collect " + dir + "\n"
          "# prints the table, naming any run without a result; rerun those with\n"
          "#   sbatch --array=K,... " + dir + "/sweep.sbatch\n"
-         "# The tasks of an array share one request: that of the largest run, from\n"
-         "# its estimated particle-steps at " + format_double(kBudgetNsPerParticleStep) +
+         "# The #SBATCH lines ask for the largest run's time and memory, for all;\n"
+         "# the sbatch lines 'sweep --slurm' printed ask each run's own, from its\n"
+         "# estimated particle-steps at " + format_double(kBudgetNsPerParticleStep) +
          " ns each and its particles' memory:\n" + estimates +
          "#SBATCH --job-name=sphtube-sweep\n"
          "#SBATCH --array=1-" + std::to_string(runs.size()) + "\n"
          "#SBATCH --ntasks=1\n"
          "#SBATCH --cpus-per-task=" + std::to_string(runs.front().threads) + "\n"
-         "#SBATCH --time=" + slurm_time(minutes) + "\n"
-         "#SBATCH --mem=" + std::to_string(megabytes) + "M\n"
+         "#SBATCH --time=" + slurm_time(most.minutes) + "\n"
+         "#SBATCH --mem=" + std::to_string(most.megabytes) + "M\n"
          "#SBATCH --output=" + dir + "/logs/%a.out\n"
          "#SBATCH --error=" + dir + "/logs/%a.err\n"
          "set -euo pipefail\n"
@@ -214,14 +244,27 @@ int write_slurm(const Context& ctx, const po::variables_map& vm) {
     if (text.str() != plan)
       throw ConfigError("'" + plan_path + "' holds another sweep's plan: use a new directory for this one");
   }
+  std::string estimates;
+  const auto requests = task_requests(runs, estimates);
   for (const char* sub : {"runs", "logs", "snapshots"}) {
     fs::create_directories(fs::path(dir) / sub, error);
     if (error) throw IoError("cannot create '" + dir + "/" + sub + "': " + error.message());
   }
   write_file(plan_path, plan);
-  write_file(dir + "/sweep.sbatch", slurm_script(runs, dir));
-  ctx.log->info("{} runs planned in {}; submit them with: sbatch {}/sweep.sbatch", runs.size(), plan_path, dir);
-  std::cout << dir << "/sweep.sbatch\n" << std::flush;
+  write_file(dir + "/sweep.sbatch", slurm_script(runs, dir, requests, estimates));
+  ctx.log->info("{} runs planned in {}; submit them with the sbatch lines below (| sh), or all with the "
+                "largest run's request: sbatch {}/sweep.sbatch",
+                runs.size(), plan_path, dir);
+  // One array per distinct request, in the order of their first task.
+  std::string commands;
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    bool first = true;
+    for (std::size_t j = 0; j < k; ++j) first = first && !(requests[j] == requests[k]);
+    if (!first) continue;
+    commands += "sbatch --array=" + array_of(requests, requests[k]) + " --time=" + slurm_time(requests[k].minutes) +
+                " --mem=" + std::to_string(requests[k].megabytes) + "M " + dir + "/sweep.sbatch\n";
+  }
+  std::cout << commands << std::flush;
   return 0;
 }
 
@@ -257,7 +300,8 @@ int cmd_sweep(const Context& ctx, const Args& args) {
       ("one", po::value<std::string>(), "run one line of a plan; print its result row")
       ("output,o", po::value<std::string>()->default_value("-"), "with --one: write the result to FILE")
       ("slurm", po::value<std::string>(),
-       "write DIR/plan and DIR/sweep.sbatch, a Slurm job array of the runs, instead of running them")
+       "write DIR/plan and DIR/sweep.sbatch, a Slurm job array of the runs, and print the sbatch lines that "
+       "submit it, each run with its own time and memory")
       ("collect", po::value<std::string>(),
        "merge the results under DIR/runs into the table, for the runs of DIR/plan")
       ("help,h", "print this help and exit");

@@ -4,11 +4,12 @@
 # As root: installs slurm-wlm and munge if missing, starts munged,
 # slurmctld and slurmd on localhost with a generated slurm.conf in a
 # temporary directory, and then
-#   1. submits the sweep (default: six runs, n = 200 to 6400) as an array,
-#      waits, collects, and checks the table against a local sweep and GNU
+#   1. submits the sweep (default: six runs, n = 200 to 6400) with the
+#      sbatch lines --slurm prints (an array per request), waits, collects, and checks the table against a local sweep and GNU
 #      parallel -j2 (identical but for the timing columns) and each run's
 #      final particles against the local sweep's;
-#   2. submits it again, kills the largest task while it runs, checks that
+#   2. submits it again as one array (DIR/sweep.sbatch), kills the largest
+#      task while it runs, checks that
 #      --collect names it and marks it 'missing' (exit 1) with every other
 #      row whole, reruns that task alone and checks the table again;
 # then stops the daemons and removes the directory (--tables DIR keeps the
@@ -158,10 +159,15 @@ if command -v parallel >/dev/null; then
   say "GNU parallel -j2: the table is the local one but for the timing columns"
 fi
 
-# 1. The whole array.
+# 1. The whole sweep, submitted with the sbatch lines --slurm prints: one
+# array per request (time and memory from each run's n).
 # shellcheck disable=SC2086
-"$sphtube" -q sweep $sweep_options --slurm one >/dev/null
-job=$(sbatch --parsable --wait one/sweep.sbatch) || fail "the array failed: $(tail -n 3 one/logs/*.err)"
+"$sphtube" -q sweep $sweep_options --slurm one >submit
+jobs=$(sed 's/^sbatch /sbatch --parsable /' submit | sh | paste -sd' ')
+say "submitted $(wc -l <submit) arrays, one per distinct request (jobs $jobs):"
+sed 's/^/  /' submit >&2
+all_done() { [ -z "$(squeue -h 2>/dev/null)" ]; }
+until_true 600 all_done || fail "the arrays did not finish: $(squeue 2>&1)"
 "$sphtube" sweep --collect one >slurm.csv
 same_tables local.csv slurm.csv
 for snapshot in local/*.csv; do
@@ -169,7 +175,7 @@ for snapshot in local/*.csv; do
   cmp -s <(particle_rows "$snapshot") <(particle_rows "one/snapshots/$id.csv") ||
     fail "run $id: the particles of Slurm's snapshot differ from the local sweep's"
 done
-say "Slurm array $job: the table is the local one but for the timing columns; the particles are the same"
+say "Slurm arrays $jobs: the table is the local one but for the timing columns; the particles are the same"
 for table in parallel.csv slurm.csv; do
   [ -f "$table" ] || continue
   say "diff local.csv $table, timing columns (wall_seconds, ns_per_particle_step) left out:"

@@ -237,7 +237,9 @@ TEST_CASE("sweep --slurm writes a job array whose tasks run the plan", "[cli][sw
   const auto r = s.sh("SPHTUBE -q sweep " + kSweep + " --slurm study");
   REQUIRE(r.status == 0);
   const std::string dir = s.path("study").string();
-  CHECK(r.out == dir + "/sweep.sbatch\n");
+  // The sbatch line that submits it: here one, as the six runs' requests
+  // are the same.
+  CHECK(r.out == "sbatch --array=1-6 --time=0-00:02:00 --mem=17M " + dir + "/sweep.sbatch\n");
   CHECK(s.read(s.path("study/plan")) == s.sh("SPHTUBE sweep " + kSweep + " --plan").out);
   const auto script = s.read(s.path("study/sweep.sbatch"));
   CHECK(script.rfind("#!/bin/bash\n", 0) == 0);
@@ -263,6 +265,13 @@ TEST_CASE("sweep --slurm writes a job array whose tasks run the plan", "[cli][sw
   CHECK(other.status == 1);
   CHECK(contains(other.err, "study/plan' holds another sweep's plan"));
   CHECK(s.sh("SPHTUBE sweep --n 100 --slurm 'a b'").status == 2);
+  // Runs of different n ask for their own memory (and time): one array per
+  // request, tasks counted from 1 as the plan's lines.
+  const auto two = s.sh("SPHTUBE -q sweep --n 1000,20000 --variant a --variant b --slurm two");
+  REQUIRE(two.status == 0);
+  const std::string two_script = s.path("two/sweep.sbatch").string();
+  CHECK(two.out == "sbatch --array=1,3 --time=0-00:02:00 --mem=18M " + two_script + "\n" +
+                       "sbatch --array=2,4 --time=0-00:08:00 --mem=56M " + two_script + "\n");
 }
 
 TEST_CASE("sweep --plan runs under GNU parallel with the local sweep's results", "[cli][sweep]") {
