@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -152,7 +153,6 @@ const std::string& result_header() {
 struct Found {
   SweepRow row;
   std::string where;  // FILE:LINE
-  bool conflict = false;
 };
 
 // Whether two results of one run agree in everything but timing.
@@ -175,15 +175,19 @@ SweepRow parse_result_row(std::string_view line, const SweepRun& run, const std:
                      std::to_string(fields.size()));
   SweepRow row;
   row.variant = std::string(fields[1]);
-  const auto n = parse_double(fields[2]);
-  const auto steps = parse_double(fields[3]);
+  const auto whole = [](std::string_view text) {
+    long value = -1;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return error == std::errc() && end == text.data() + text.size() ? value : -1;
+  };
   const auto wall = parse_double(fields[4]);
   const auto ns = parse_double(fields[5]);
-  if (fields[0] != run.id || row.variant != run.variant || !n || *n != static_cast<double>(run.n))
+  if (fields[0] != run.id || row.variant != run.variant || whole(fields[2]) != run.n)
     throw InputError(where + ": the row is not that of run " + run.id);
-  if (!steps || !wall || !ns) throw InputError(where + ": steps, wall_seconds and ns_per_particle_step must be numbers");
+  row.steps = whole(fields[3]);
+  if (row.steps < 0 || !wall || !ns)
+    throw InputError(where + ": steps, wall_seconds and ns_per_particle_step must be numbers");
   row.n = run.n;
-  row.steps = static_cast<long>(*steps);
   row.wall_seconds = *wall;
   row.ns_per_particle_step = *ns;
   row.status = std::string(fields.back());
@@ -348,7 +352,7 @@ SweepRun parse_plan_line(std::string_view line) {
       run.scene = unescape(text);
       has_scene = true;
     } else if (key == "n") {
-      run.n = plan_number(key, text, 1, std::numeric_limits<long>::max());
+      run.n = plan_number(key, text, 1, std::numeric_limits<int>::max());  // the scene bounds it further
       has_n = true;
     } else if (key == "threads") {
       run.threads = static_cast<int>(plan_number(key, text, 1, kMaxRunThreads));

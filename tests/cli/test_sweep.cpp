@@ -159,6 +159,11 @@ TEST_CASE("sweep --collect rejects results that do not belong to the plan", "[cl
   CHECK(r.err.rfind("sphtube sweep: error: study/runs/bad.csv:3: expected the header 'id,variant,n,", 0) == 0);
   CHECK(count_lines(r.err) == 1);
   CHECK(r.out.empty());
+  const auto plan_line = s.read(s.path("study/plan"));
+  s.write("study/runs/bad.csv", "# run " + plan_line + s.sh("SPHTUBE sweep --one \"$(cat study/plan)\" | sed -n 3p").out +
+                                    "default-n100,default,100,1.5\n");
+  r = s.sh("SPHTUBE sweep --collect study");
+  CHECK(r.err == "sphtube sweep: error: study/runs/bad.csv:3: expected 19 fields, found 4\n");
   s.write("study/plan", "default-n100 version=1 scene=sod n=100 variant=default\nnot-a-run\n");
   r = s.sh("SPHTUBE sweep --collect study");
   CHECK(r.status == 1);
