@@ -13,6 +13,7 @@ packages=(
   python3-xarray python3-netcdf4 python3-pandas  # tests/python: the outputs as Python users read them
   # tests/man: man --warnings renders every page, lexgrog reads its NAME
   man-db groff-base
+  parallel  # GNU parallel: the sweep tests run a plan with it (tests/cli/test_sweep.cpp)
 )
 
 missing=()
