@@ -138,6 +138,8 @@ void add_output_options(po::options_description& options) {
       ("format", po::value<std::string>(), "output format (a plugin: csv, netcdf, ...; 'sphtube plugins' lists "
                                            "them); default: from the file's extension, else csv")
       ("deflate", po::value<int>(), "compress with zlib at this level, 1 to 9 (netcdf)")
+      ("tidy", "CSV: one table for every snapshot, time and step its first columns, which one pandas.read_csv "
+               "loads (sphtube reads snapshot streams, not tables)")
       ("fields", po::value<std::string>(),
        "write only these columns, in this order, e.g. x,rho,p (for other programs: sphtube reads back only "
        "snapshots with x,v,m,h,rho,u,p,cs)")
@@ -148,6 +150,7 @@ WriteOptions write_options(const po::variables_map& vm) {
   WriteOptions out;
   if (vm.count("format")) out.format = vm["format"].as<std::string>();
   if (vm.count("deflate")) out.options.emplace_back("deflate", std::to_string(vm["deflate"].as<int>()));
+  if (vm.count("tidy")) out.options.emplace_back("tidy", "1");
   if (vm.count("fields")) {
     std::vector<std::string> known = snapshot_columns();
     known.insert(known.end(), restart_columns().begin(), restart_columns().end());

@@ -3,16 +3,19 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 #include <iostream>
 #include <optional>
 #include <utility>
 
 #include "commands.hpp"
+#include "sphtube/compare.hpp"
 #include "sphtube/error.hpp"
 #include "sphtube/numbers.hpp"
 #include "sphtube/temp_file.hpp"
@@ -135,35 +138,51 @@ class Checkpoint {
   double interval_, t_start_, next_;
 };
 
-// run --totals FILE: the conserved totals at the start and after every
-// step, one CSV row each under one header (pandas reads it as it is),
-// whole once the run ends, however it ends.
-class TotalsLog {
+// run --totals FILE and --probes FILE: a time series, one CSV row each
+// under one header (pandas reads it as it is), whole once the run ends,
+// however it ends.
+class TableFile {
  public:
-  explicit TotalsLog(const std::string& path) : file_(path) {
-    text_ = "time,step,mass,momentum,energy,boundary_impulse\n";
+  TableFile(const std::string& path, const std::string& header) : temp_(path), text_(header + "\n") {
+    file_ = fdopen(temp_.take_fd(), "w");
+    if (!file_) fail();
   }
-  void add(double time, long step, const Totals& t, double boundary_impulse) {
-    for (const double value : {time, static_cast<double>(step), t.mass, t.momentum, t.energy}) {
+  TableFile(const TableFile&) = delete;
+  TableFile& operator=(const TableFile&) = delete;
+  ~TableFile() {
+    if (file_) std::fclose(file_);
+  }
+  void add(std::initializer_list<double> row) {
+    const char* separator = "";
+    for (const double value : row) {
+      text_ += separator;
       append_double(text_, value);
-      text_ += ',';
+      separator = ",";
     }
-    append_double(text_, boundary_impulse);
     text_ += '\n';
     if (text_.size() >= kFlushBytes) flush();
   }
   void commit() {
     flush();
-    file_.commit();
+    // Synced before the rename, as the snapshot writers do; a device or
+    // FIFO written directly cannot be.
+    const bool ok = std::fflush(file_) == 0 && (!temp_.renames() || fsync(fileno(file_)) == 0);
+    const bool closed = std::fclose(std::exchange(file_, nullptr)) == 0;
+    if (!ok || !closed) fail();
+    temp_.commit();
   }
 
  private:
   static constexpr std::size_t kFlushBytes = 1 << 16;
   void flush() {
-    file_.write_all(text_);
+    if (std::fwrite(text_.data(), 1, text_.size(), file_) != text_.size()) fail();
     text_.clear();
   }
-  TempFile file_;
+  [[noreturn]] void fail() const {
+    throw IoError("cannot write '" + temp_.path() + "': " + std::strerror(errno));
+  }
+  TempFile temp_;
+  std::FILE* file_ = nullptr;
   std::string text_;
 };
 
@@ -186,6 +205,10 @@ int cmd_run(const Context& ctx, const Args& args) {
                     "input alone (with SOURCE_DATE_EPOCH or --no-history: the same bytes every time)")
       ("totals", po::value<std::string>(),
        "write the mass, momentum, energy and boundary impulse at the start and after every step to FILE (CSV)")
+      ("probes", po::value<std::string>(),
+       "write rho, v, p and u at each --probe X at the start and after every step to FILE (CSV)")
+      ("probe", po::value<std::vector<double>>()->composing(),
+       "a position for --probes (repeatable): the particles' values linearly interpolated at X")
       ("checkpoint-every", po::value<double>(),
        "keep the latest state every DT of simulated time in a snapshot beside -o FILE (FILE.checkpoint.EXT), "
        "removed when the run ends")
@@ -197,8 +220,8 @@ int cmd_run(const Context& ctx, const Args& args) {
   const auto vm = parse_options(args, options, positional);
   if (vm.count("help")) {
     print_help("sphtube run [FILE|-] [--t-end T] [--every DT] [--set section.key=value ...] [--threads N]\n"
-               "       [-o FILE|-] [--checkpoint-every DT] [--totals FILE] [--no-timing] [--format NAME]\n"
-               "       [--snapshot K | --time T]",
+               "       [-o FILE|-] [--checkpoint-every DT] [--totals FILE] [--probes FILE --probe X ...]\n"
+               "       [--no-timing] [--format NAME] [--snapshot K | --time T]",
                "Reads a snapshot (the last of a stream, or the one chosen), evolves it with the scheme of its\n"
                "scene to the end time and writes the final snapshot, and one every DT if asked. The output\n"
                "metadata records steps, wall_seconds, ns_per_particle_step and the relative energy and momentum drift. If the\n"
@@ -247,12 +270,24 @@ int cmd_run(const Context& ctx, const Args& args) {
                        std::to_string(kMaxOutputs) + " checkpoints before t = " + format_double(t_end));
     checkpoint.emplace(checkpoint_path(output), interval, snapshot.time);
   }
-  std::optional<TotalsLog> totals;
-  if (vm.count("totals")) {
-    const std::string path = vm["totals"].as<std::string>();
-    if (path == "-" || path == output) throw UsageError("--totals needs a file of its own, not '" + path + "'");
-    totals.emplace(path);
-  }
+  const auto table_path = [&](const char* option) {
+    const std::string path = vm[option].as<std::string>();
+    const bool shared = path == "-" || path == output ||
+                        (vm.count("totals") && vm.count("probes") && vm["totals"].as<std::string>() == path &&
+                         std::string(option) == "probes");
+    if (shared) throw UsageError(std::string("--") + option + " needs a file of its own, not '" + path + "'");
+    return path;
+  };
+  std::optional<TableFile> totals, probes;
+  if (vm.count("totals")) totals.emplace(table_path("totals"), "time,step,mass,momentum,energy,boundary_impulse");
+  const std::vector<double> probe_x = vm.count("probe") ? vm["probe"].as<std::vector<double>>() : std::vector<double>{};
+  if (vm.count("probes") != (probe_x.empty() ? 0u : 1u))
+    throw UsageError("--probes FILE and --probe X go together");
+  for (const double x : probe_x)
+    if (!(x >= params.xmin && x <= params.xmax))
+      throw UsageError("--probe " + format_double(x) + " is outside the tube [" + format_double(params.xmin) + ", " +
+                       format_double(params.xmax) + "]");
+  if (vm.count("probes")) probes.emplace(table_path("probes"), "time,step,x,rho,v,p,u");
   // --t-end stops this run early; the scene keeps its own end time, so that
   // `run --t-end T | run` goes on to it.
   add_history(snapshot, ctx, vm);
@@ -313,10 +348,20 @@ int cmd_run(const Context& ctx, const Args& args) {
   auto commit = [&] {
     writer->commit();
     if (totals) totals->commit();
+    if (probes) probes->commit();
     if (checkpoint) checkpoint->remove();
   };
   auto log_totals = [&] {
-    if (totals) totals->add(sim->time(), sim->step_count(), sim->totals(), sim->boundary_impulse());
+    const double t = sim->time(), step = static_cast<double>(sim->step_count());
+    if (totals) {
+      const Totals now = sim->totals();
+      totals->add({t, step, now.mass, now.momentum, now.energy, sim->boundary_impulse()});
+    }
+    if (probes)
+      for (const double x : probe_x) {
+        const SolutionValues at = values_at(sim->state(), x);
+        probes->add({t, step, x, at.rho, at.v, at.p, at.u});
+      }
   };
   log_totals();
 

@@ -10,7 +10,7 @@ packages=(
   netcdf-bin     # ncdump and ncgen for the netCDF tests
   binutils       # readelf and nm: the tests check what the binary and plugins link and export
   gnuplot-nox  # plot-data tests render figures with it
-  python3-xarray python3-netcdf4 python3-pandas  # tests/python: the outputs as Python users read them
+  python3-xarray python3-netcdf4 python3-pandas python3-matplotlib  # tests/python, docs/PYTHON.md
   # tests/man: man --warnings renders every page, lexgrog reads its NAME
   man-db groff-base
   parallel  # GNU parallel: the sweep tests run a plan with it (tests/cli/test_sweep.cpp)

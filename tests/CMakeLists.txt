@@ -80,13 +80,14 @@ set_tests_properties(man_numbers PROPERTIES LABELS "cli;man")
 # are missing (a clean package build) the test is left out, and says so.
 find_program(SPHTUBE_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SPHTUBE_DEBIAN_PYTHON)
-  execute_process(COMMAND ${SPHTUBE_DEBIAN_PYTHON} -c "import xarray, netCDF4, pandas"
+  execute_process(COMMAND ${SPHTUBE_DEBIAN_PYTHON} -c "import xarray, netCDF4, pandas, matplotlib"
                   RESULT_VARIABLE python_packages_missing OUTPUT_QUIET ERROR_QUIET)
 endif()
 if(SPHTUBE_DEBIAN_PYTHON AND python_packages_missing EQUAL 0)
   add_test(NAME python_xarray
-           COMMAND ${SPHTUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_xarray.py $<TARGET_FILE:sphtube>)
+           COMMAND ${SPHTUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_xarray.py $<TARGET_FILE:sphtube>
+                   ${PROJECT_SOURCE_DIR}/docs/PYTHON.md)
 else()
-  message(STATUS "no /usr/bin/python3 with xarray, netCDF4 and pandas: the python_xarray test is left out "
-                 "(apt-get install python3-xarray python3-netcdf4 python3-pandas)")
+  message(STATUS "no /usr/bin/python3 with xarray, netCDF4, pandas and matplotlib: the python_xarray test is "
+                 "left out (apt-get install python3-xarray python3-netcdf4 python3-pandas python3-matplotlib)")
 endif()

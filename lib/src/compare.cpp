@@ -94,9 +94,9 @@ std::function<SolutionValues(double)> linear_wave(const Snapshot& snapshot) {
   };
 }
 
-// The particles of r at x, linearly interpolated between the two that
-// bracket x (sorted by x); constant beyond its ends.
-SolutionValues interpolate(const ParticleState& r, double x) {
+}  // namespace
+
+SolutionValues values_at(const ParticleState& r, double x) {
   const auto it = std::lower_bound(r.x.begin(), r.x.end(), x);
   if (it == r.x.begin()) return SolutionValues{r.rho.front(), r.v.front(), r.p.front(), r.u.front()};
   if (it == r.x.end()) return SolutionValues{r.rho.back(), r.v.back(), r.p.back(), r.u.back()};
@@ -106,6 +106,8 @@ SolutionValues interpolate(const ParticleState& r, double x) {
   auto lerp = [&](const std::vector<double>& f) { return f[j - 1] + t * (f[j] - f[j - 1]); };
   return SolutionValues{lerp(r.rho), lerp(r.v), lerp(r.p), lerp(r.u)};
 }
+
+namespace {
 
 // A built-in reference (lib/data/<scene>-reference.csv, built into the
 // library): '#' lines, one of them "# time = T", then a header naming x, rho,
@@ -182,7 +184,7 @@ SceneSolution scene_solution(const Snapshot& snapshot) {
                         ", the snapshot at t = " + format_double(snapshot.time));
     std::vector<double> nodes = reference->particles.x;
     return {"the reference solution of " + p.name, "reference",
-            [reference](double x) { return interpolate(reference->particles, x); }, std::move(nodes)};
+            [reference](double x) { return values_at(reference->particles, x); }, std::move(nodes)};
   }
   throw ConfigError("scene '" + p.name + "' has no exact or reference solution; compare it against a snapshot");
 }
@@ -197,7 +199,7 @@ Comparison compare_to_exact(const Snapshot& snapshot, std::pair<double, double> 
 Comparison compare_to_snapshot(const Snapshot& snapshot, const Snapshot& reference,
                                std::pair<double, double> window) {
   if (reference.particles.size() < 2) throw ConfigError("the reference snapshot has fewer than two particles");
-  return accumulate(snapshot, window, [&](double x) { return interpolate(reference.particles, x); });
+  return accumulate(snapshot, window, [&](double x) { return values_at(reference.particles, x); });
 }
 
 }  // namespace sphtube

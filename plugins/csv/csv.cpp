@@ -47,10 +47,58 @@ std::string render(const sphtube_snapshot& s) {
   return out;
 }
 
+// The tidy table (option tidy = 1): one header for every snapshot, time and
+// step as its first columns, and the run-wide metadata (source, history,
+// scene) once above it; what varies from snapshot to snapshot otherwise
+// (the run statistics) is left out. One pandas.read_csv(f, comment='#')
+// loads it; sphtube reads snapshot streams, not tables.
+constexpr const char* kTableMagic = "sphtube-table";
+
+std::string render_table_head(const sphtube_snapshot& s) {
+  std::string out = "# " + std::string(kTableMagic) + " " + kFormatVersion + "\n";
+  for (std::size_t k = 0; k < s.n_meta; ++k) {
+    const int kind = s.meta[k].kind;
+    if (kind == SPHTUBE_META_SOURCE || kind == SPHTUBE_META_HISTORY || kind == SPHTUBE_META_SCENE)
+      out += "# " + std::string(s.meta[k].key) + " = " + s.meta[k].value + "\n";
+  }
+  out += "time,step";
+  for (std::size_t c = 0; c < s.n_fields; ++c) out += "," + std::string(s.fields[c].name);
+  return out + "\n";
+}
+
+std::string render_table_rows(const sphtube_snapshot& s) {
+  std::string time = "0", step = "0";
+  for (std::size_t k = 0; k < s.n_meta; ++k) {
+    if (s.meta[k].kind == SPHTUBE_META_TIME) time = s.meta[k].value;
+    if (s.meta[k].kind == SPHTUBE_META_STEP) step = s.meta[k].value;
+  }
+  std::string out;
+  for (std::size_t i = 0; i < s.n_particles; ++i) {
+    out += time + "," + step;
+    for (std::size_t c = 0; c < s.n_fields; ++c) {
+      out += ',';
+      append_double(out, s.fields[c].values[i]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string field_names(const sphtube_snapshot& s) {
+  std::string out;
+  for (std::size_t c = 0; c < s.n_fields; ++c) out += std::string(s.fields[c].name) + ",";
+  return out;
+}
+
 class Writer {
  public:
   Writer(const std::string& path, const sphtube_option* options, std::size_t n_options) : path_(path) {
-    if (n_options > 0) fail_config(std::string("the csv format takes no option '") + options[0].key + "'");
+    for (std::size_t k = 0; k < n_options; ++k) {
+      const std::string key = options[k].key, value = options[k].value;
+      if (key != "tidy") fail_config("the csv format takes no option '" + key + "' (it knows: tidy)");
+      if (value != "0" && value != "1") fail_config("tidy: '" + value + "' is not 0 or 1");
+      tidy_ = value == "1";
+    }
     if (path_ == "-") return;
     temp_.emplace(path_);
     file_ = fdopen(temp_->take_fd(), "w");
@@ -62,7 +110,19 @@ class Writer {
     if (file_) std::fclose(file_);
   }
   void write(const sphtube_snapshot& snapshot) {
-    const std::string text = (count_ ? "\n\n" : "") + render(snapshot);
+    std::string text;
+    if (!tidy_) {
+      text = (count_ ? "\n\n" : "") + render(snapshot);
+    } else {
+      if (count_ == 0) {
+        columns_ = field_names(snapshot);
+        text = render_table_head(snapshot);
+      } else if (field_names(snapshot) != columns_) {
+        fail_config("a tidy table has one set of columns: snapshot " + std::to_string(count_) + " has " +
+                    field_names(snapshot) + " not " + columns_);
+      }
+      text += render_table_rows(snapshot);
+    }
     std::FILE* out = file_ ? file_ : stdout;
     if (std::fwrite(text.data(), 1, text.size(), out) != text.size() || std::fflush(out) != 0)
       fail_io((path_ == "-" ? std::string("cannot write <stdout>") : "cannot write '" + path_ + "'") + ": " +
@@ -88,6 +148,8 @@ class Writer {
   std::optional<TempFile> temp_;
   std::FILE* file_ = nullptr;
   std::size_t count_ = 0;
+  bool tidy_ = false;
+  std::string columns_;  // of a tidy table's first snapshot
 };
 
 class Reader {

@@ -371,3 +371,31 @@ TEST_CASE("run --totals writes the conserved totals at the start and after every
   }
   CHECK(s.sh("SPHTUBE init -n 50 | SPHTUBE run --totals -").status == 2);
 }
+
+TEST_CASE("run --probes records the flow at given x: the exact star state at the end of Sod", "[cli]") {
+  Scratch s;
+  // n = 450: the table (128 kB) outgrows the 64 kB the writer buffers.
+  const auto r = s.sh("SPHTUBE init -n 450 | SPHTUBE -q run --probes probes.csv --probe 0.5 --probe 0.8 > /dev/null && "
+                      "tail -n 1 probes.csv && SPHTUBE riemann --xmin 0.7 --xmax 0.8 --points 2 | tail -n 1");
+  REQUIRE(r.status == 0);
+  std::istringstream lines(r.out);
+  std::string probe_line, exact_line;
+  std::getline(lines, probe_line);
+  std::getline(lines, exact_line);
+  const auto probe = sphtube::parse_double_list(probe_line).values;   // time,step,x,rho,v,p,u
+  const auto exact = sphtube::parse_double_list(exact_line).values;   // x,rho,v,p,u
+  REQUIRE(probe.size() == 7);
+  REQUIRE(exact.size() == 5);
+  CHECK(probe[0] == 0.2);
+  CHECK(probe[2] == 0.8);
+  // Between the contact and the shock: measured 0.04% (rho), 0.03% (v)
+  // and 0.04% (p) from the exact solution at n = 450.
+  for (int k = 0; k < 3; ++k) {
+    INFO("field " << k);
+    CHECK(std::abs(probe[3 + k] - exact[1 + k]) < 0.005 * std::abs(exact[1 + k]));
+  }
+  // Two probes a row each, at the start and after every step.
+  CHECK(count_lines(Scratch::read(s.path("probes.csv"))) % 2 == 1);
+  CHECK(s.sh("SPHTUBE init -n 20 | SPHTUBE run --probe 0.5").status == 2);
+  CHECK(s.sh("SPHTUBE init -n 20 | SPHTUBE run --probes p.csv --probe 2").status == 2);
+}

@@ -299,7 +299,7 @@ TEST_CASE("convert and plugins: help and usage errors as every subcommand", "[cl
   CHECK(r.status == 1);
   CHECK(r.err == "sphtube init: error: deflate: '12' is not a level from 0 to 9\n");
   CHECK(s.sh("SPHTUBE init -n 20 --deflate 1").err ==
-        "sphtube init: error: the csv format takes no option 'deflate'\n");
+        "sphtube init: error: the csv format takes no option 'deflate' (it knows: tidy)\n");
 }
 
 TEST_CASE("installed, the binary finds its plugins by the same relative path", "[cli][plugins]") {
@@ -329,4 +329,20 @@ TEST_CASE("an output with --fields holds the columns named in their order in CSV
   r = s.sh("SPHTUBE init -n 20 --fields x,rho | SPHTUBE run");
   CHECK(r.status == 1);
   CHECK(contains(r.err, "header lacks the column 'v'"));
+}
+
+TEST_CASE("a tidy CSV is one table for every snapshot with time and step as columns", "[cli][formats]") {
+  Scratch s;
+  auto r = s.sh("SPHTUBE init -n 20 | SPHTUBE -q run --every 0.1 --tidy --fields x,rho > t.csv && grep -v '^#' t.csv");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.rfind("time,step,x,rho\n0.1,", 0) == 0);
+  CHECK(count_lines(r.out) == 1 + 2 * 20);  // one header, two snapshots of 20 rows
+  CHECK(contains(r.out, "\n0.2,"));
+  const std::string whole = Scratch::read(s.path("t.csv"));
+  CHECK(whole.rfind("# sphtube-table 1\n", 0) == 0);
+  CHECK(contains(whole, "# scene.name = sod\n"));
+  CHECK_FALSE(contains(whole, "# status"));  // the statistics differ from row to row: left out
+  r = s.sh("SPHTUBE init -n 20 --tidy -o t.nc");
+  CHECK(r.status == 1);
+  CHECK(contains(r.err, "the netcdf format takes no option 'tidy'"));
 }

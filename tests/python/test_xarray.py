@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """What a Python user does with sphtube's outputs, with Debian's xarray and
 pandas: open a run's netCDF file, compute with its fields and statistics,
-and read a CSV snapshot exactly. Usage: test_xarray.py SPHTUBE_BINARY"""
+and read a CSV snapshot exactly; then run docs/PYTHON.md's blocks as its
+reader would. Usage: test_xarray.py SPHTUBE_BINARY PYTHON_MD"""
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -58,6 +60,42 @@ def main(binary):
         check(list(frame.columns[:8]) == ["x", "v", "m", "h", "rho", "u", "p", "cs"], f"columns {list(frame.columns)}")
         check(numpy.array_equal(frame.rho.values, rho_last), "the CSV's rho is not the netCDF file's")
 
+    return failures
+
+
+def run_page(binary, page):
+    """The ```sh blocks of the page with sphtube on PATH, then its ```python
+    blocks as one script, in a scratch directory; what they leave."""
+    failures = []
+    text = open(page, encoding="utf-8").read()
+    blocks = re.findall(r"^```(sh|python)\n(.*?)^```$", text, re.S | re.M)
+    shell = [code for kind, code in blocks if kind == "sh"]
+    python = [code for kind, code in blocks if kind == "python"]
+    if not shell or not python:
+        return [f"{page}: no sh or no python block"]
+    with tempfile.TemporaryDirectory() as tmp:
+        os.mkdir(os.path.join(tmp, "bin"))
+        os.symlink(os.path.abspath(binary), os.path.join(tmp, "bin", "sphtube"))
+        env = dict(os.environ, PATH=os.path.join(tmp, "bin") + os.pathsep + os.environ["PATH"])
+        for code in shell:
+            done = subprocess.run(["bash", "-euo", "pipefail", "-c", code], cwd=tmp, env=env,
+                                  capture_output=True, text=True)
+            if done.returncode != 0:
+                failures.append(f"{page}: sh block failed: {done.stderr.strip()}")
+        done = subprocess.run([sys.executable, "-c", "\n".join(python)], cwd=tmp, capture_output=True, text=True)
+        if done.returncode != 0:
+            failures.append(f"{page}: python blocks failed: {done.stderr.strip()[-500:]}")
+        picture = os.path.join(tmp, "rho.png")
+        if not os.path.exists(picture) or open(picture, "rb").read(8) != b"\x89PNG\r\n\x1a\n":
+            failures.append(f"{page}: the xarray block drew no rho.png")
+        elif os.path.getsize(picture) < 10000:
+            failures.append(f"{page}: rho.png is only {os.path.getsize(picture)} bytes")
+        if "largest |momentum - boundary impulse|" not in done.stdout:
+            failures.append(f"{page}: the totals block printed nothing")
+    return failures
+
+
+def report(failures):
     for failure in failures:
         print(f"FAIL: {failure}")
     print(f"{len(failures)} failure(s)")
@@ -65,4 +103,4 @@ def main(binary):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1]))
+    sys.exit(report(main(sys.argv[1]) + run_page(sys.argv[1], sys.argv[2])))

@@ -39,6 +39,11 @@ struct SolutionValues {
   double rho, v, p, u;
 };
 
+// The particles of a state (sorted by x) at x, linearly interpolated
+// between the two that bracket it, constant beyond its ends: how compare
+// --against reads a snapshot, and what run --probe records.
+SolutionValues values_at(const ParticleState& state, double x);
+
 // The solution of a snapshot's scene at the snapshot's time: what
 // compare_to_exact measures against and plot-data draws, one function for both.
 struct SceneSolution {
