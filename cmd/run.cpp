@@ -200,7 +200,7 @@ int cmd_run(const Context& ctx, const Args& args) {
       ("set", po::value<std::vector<std::string>>()->composing(),
        "override a key of the snapshot's scene, e.g. --set viscosity.alpha=0.5 (repeatable)")
       ("threads", po::value<int>()->default_value(1),
-       "threads for the run's particle loops (results differ from one thread's in the last bits)")
+       "threads for the run's particle loops (the same results for every N)")
       ("no-timing", "leave wall_seconds and ns_per_particle_step out of the output, so that it depends on the "
                     "input alone (with SOURCE_DATE_EPOCH or --no-history: the same bytes every time)")
       ("totals", po::value<std::string>(),

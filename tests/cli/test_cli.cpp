@@ -399,3 +399,23 @@ TEST_CASE("run --probes records the flow at given x: the exact star state at the
   CHECK(s.sh("SPHTUBE init -n 20 | SPHTUBE run --probe 0.5").status == 2);
   CHECK(s.sh("SPHTUBE init -n 20 | SPHTUBE run --probes p.csv --probe 2").status == 2);
 }
+
+TEST_CASE("run gives the same bits with 1 2 and 3 threads", "[cli]") {
+  Scratch s;
+  // 3000 particles: six chunks of the pair pass, so every thread count
+  // splits them differently (before the chunks were fixed by n, 7203 of
+  // 7257 rows differed between one and two threads at n = 7200).
+  for (const std::string scheme : {"", "--set viscosity.switch=cullen-dehnen --set conductivity.form=price08",
+                                   "--scene sound-wave"}) {
+    INFO(scheme);
+    REQUIRE(s.sh("SPHTUBE init -n 3000 --set scene.t_end=0.02 " + scheme + " -o i.csv").status == 0);
+    std::string first;
+    for (const int threads : {1, 2, 3}) {
+      INFO(threads << " threads");
+      const auto r = s.sh("SPHTUBE -q run --threads " + std::to_string(threads) + " --no-timing --no-history i.csv");
+      REQUIRE(r.status == 0);
+      if (threads == 1) first = r.out;
+      CHECK(r.out == first);
+    }
+  }
+}

@@ -102,8 +102,7 @@ TEST_CASE("a restart through netCDF files and with two threads is exact", "[cli]
   const std::string one = last_rows(Scratch::read(s.path("one.csv")));
   REQUIRE(contains(one, "alpha,dv_dt,du_dt,dh_dt,div_v\n"));
   CHECK(last_rows(Scratch::read(s.path("two.csv"))) == one);
-  // Threads add the pairs of chunk edges in another order, so compare two
-  // threads with two threads.
+  // The same with two threads (which give one thread's bits anyway).
   REQUIRE(s.sh("SPHTUBE -q run --threads 2 --every 0.1 i.csv -o one2.csv && SPHTUBE -q run --threads 2 --t-end 0.1 "
                "i.csv | SPHTUBE -q run --threads 2 - -o two2.csv")
               .status == 0);

@@ -49,9 +49,9 @@ class Simulation {
 
 // Turns the scene's strings into the scheme's types once (docs/CODING.md, Terms) and
 // returns the simulation of `state` starting at `time`, step `step`, using
-// `threads` threads (OpenMP) for its loops. A run's numbers do not depend on
-// the machine's timing, but do on `threads` in the last bits: the pair loop
-// adds the terms of particles on chunk edges in another order.
+// `threads` threads (OpenMP) for its loops. A run's numbers depend neither
+// on the machine's timing nor on `threads`: the pair pass's chunks are fixed
+// by the particle count (force_pass.hpp).
 // Given the last pass of the run that left `state` (a snapshot's), prepare()
 // takes it instead of a force pass on the state, so that the steps are that
 // run's to the last bit; a last pass that lacks what this scheme reads

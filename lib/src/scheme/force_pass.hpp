@@ -10,6 +10,7 @@
 // same particle and the sums' order depends on the thread count alone.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 #include <span>
@@ -69,6 +70,11 @@ struct Column<T, true> {
   const T& operator[](std::size_t) const noexcept { return value; }
 };
 
+// Particles per chunk of the pair pass: a chunk's halo (the few particles
+// beyond its ends that its pairs reach) is small beside it, and from about
+// a thousand particles up two threads get a chunk each.
+inline constexpr std::size_t kPairChunk = 512;
+
 template <class Kernel, class... Terms>
 class ForcePassOf final : public ForcePass {
   using Index = std::index_sequence_for<Terms...>;
@@ -124,9 +130,12 @@ class ForcePassOf final : public ForcePass {
     });
   }
 
+  // The pairs, chunk by chunk. The chunks are fixed by n, not by the
+  // threads, and the halos are drained in chunk order, so that every sum
+  // adds its shares in one order and 1, 2 or N threads give the same bits.
   void pairs(const Fluid& f) {
     const std::size_t n = f.size();
-    const auto chunks = static_cast<std::size_t>(threads_.count());
+    const std::size_t chunks = std::max<std::size_t>(1, (n + kPairChunk / 2) / kPairChunk);
     halos_.resize(chunks);
     for (std::size_t c = 0; c < chunks; ++c) {
       halos_[c].lo = n * c / chunks;
