@@ -39,11 +39,47 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(spdlog REQUIRED)
 
 option(SPHTUBE_BUILD_TESTS "Build the Catch2 test suite" ON)
+# Each in a build directory of its own: scripts/sanitize.sh (the test suite
+# under ASan and UBSan) and scripts/fuzz.sh (the libFuzzer targets of
+# tests/fuzz, which need clang).
+option(SPHTUBE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPHTUBE_FUZZ "Build the tests/fuzz targets with libFuzzer (clang; implies SPHTUBE_SANITIZE)" OFF)
+if(SPHTUBE_SANITIZE OR SPHTUBE_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SPHTUBE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPHTUBE_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+  endif()
+  # Coverage for the fuzzer in everything it reaches, the plugins included.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(lib)
 add_subdirectory(plugins)
 add_subdirectory(cmd)
 add_subdirectory(man)
+
+if(SPHTUBE_FUZZ)
+  # The fuzz targets read and parse, and never run a scheme, which clang 14
+  # cannot compile (a lambda capturing a structured binding is C++20 that
+  # clang has from version 16): the fuzz build's library leaves the schemes
+  # out. The plugins' -fno-gnu-unique is GCC's alone, and a plugin built
+  # with clang's sanitizers leaves their runtime's symbols to the fuzzer
+  # binary that dlopens it, which --no-undefined refuses.
+  get_target_property(sphtube_core_sources sphtube_core SOURCES)
+  list(FILTER sphtube_core_sources EXCLUDE REGEX "/scheme_[A-Za-z0-9]+\\.cpp$")
+  set_target_properties(sphtube_core PROPERTIES SOURCES "${sphtube_core_sources}")
+  foreach(plugin sphtube_plugin_csv sphtube_plugin_netcdf)
+    get_target_property(options ${plugin} COMPILE_OPTIONS)
+    list(REMOVE_ITEM options -fno-gnu-unique)
+    set_target_properties(${plugin} PROPERTIES COMPILE_OPTIONS "${options}")
+    get_target_property(options ${plugin} LINK_OPTIONS)
+    list(REMOVE_ITEM options -Wl,--no-undefined)
+    set_target_properties(${plugin} PROPERTIES LINK_OPTIONS "${options}")
+  endforeach()
+endif()
 
 if(SPHTUBE_BUILD_TESTS)
   enable_testing()

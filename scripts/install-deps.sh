@@ -12,6 +12,9 @@ packages=(
   gnuplot-nox  # plot-data tests render figures with it
   # tests/man: man --warnings renders every page, lexgrog reads its NAME
   man-db groff-base
+  # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes
+  # (libclang_rt.fuzzer is in libclang-rt-14-dev), and clang's OpenMP
+  clang-14 libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()
