@@ -72,3 +72,6 @@ set_tests_properties(docs_examples PROPERTIES LABELS "docs")
 add_test(NAME man_numbers
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/man-numbers.sh --check $<TARGET_FILE:sphtube>)
 set_tests_properties(man_numbers PROPERTIES LABELS "cli;man")
+
+# The fuzz targets, replayed over their corpora (libFuzzer only with SPHTUBE_FUZZ).
+add_subdirectory(fuzz)
