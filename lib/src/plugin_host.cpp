@@ -74,8 +74,14 @@ std::vector<std::string> plugin_search_path() {
 PluginCandidate try_load_plugin(const std::string& path) {
   PluginCandidate candidate{path, nullptr, ""};
   std::error_code ec;
-  if (!fs::exists(path, ec)) {
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) {
     candidate.problem = "not found";
+    return candidate;
+  }
+  // dlopen would wait for a writer on a FIFO, and read a device forever.
+  if (!fs::is_regular_file(status)) {
+    candidate.problem = "not a regular file";
     return candidate;
   }
   const std::lock_guard lock(dl_mutex());

@@ -401,3 +401,18 @@ TEST_CASE("run --checkpoint-every keeps a whole snapshot on disk while it runs",
   CHECK(r.status == 2);
   CHECK(contains(r.err, "--checkpoint-every needs an output file"));
 }
+
+TEST_CASE("a FIFO named NAME.so on the plugin path is passed over without being opened", "[cli][safe-io]") {
+  Scratch s;
+  std::filesystem::create_directory(s.path("plugins"));
+  // One shadowing the built-in csv.so, one of a format of its own.
+  for (const std::string name : {"csv.so", "fifo.so"})
+    REQUIRE(mkfifo(s.path("plugins/" + name).c_str(), 0600) == 0);
+  // timeout: dlopen waited forever on the FIFO for a writer.
+  const auto listing = s.sh("SPHTUBE_PLUGIN_PATH=plugins: timeout 20 SPHTUBE plugins");
+  CHECK(listing.status == 0);
+  CHECK(contains(listing.out, "not a regular file"));
+  const auto r = s.sh("SPHTUBE_PLUGIN_PATH=plugins: timeout 20 SPHTUBE init -n 40 -o out.csv");
+  CHECK(r.status == 0);
+  CHECK(s.sh("SPHTUBE_PLUGIN_PATH=plugins: timeout 20 SPHTUBE compare out.csv").status == 0);
+}
