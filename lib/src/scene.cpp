@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -28,6 +29,13 @@ constexpr long kMinMoving = 4;
 // 12 GB of state and rates, and a 1D run's cost grows as n^2 (more particles
 // and proportionally more steps).
 constexpr long kMaxParticles = 100'000'000;
+// A scene file lists at most every key once, with a comment each: a few kB
+// (the built-in scenes are under 3 kB). More is not a scene file.
+constexpr std::size_t kMaxSceneBytes = 1 << 20;
+constexpr std::size_t kSceneReadBlock = 1 << 12;
+// What no value can hold: a metadata line of a snapshot ends at a line
+// break, and a NUL ends a string at the plugin ABI.
+constexpr std::string_view kLineBreaks("\n\r\0", 3);
 
 // Where each key's value came from, and its text, for the errors of checks
 // that relate several keys: "tube.ini:7: left.rho: ...".
@@ -230,7 +238,10 @@ Scene Scene::parse(const std::string& text, const std::string& origin,
 Scene Scene::load(const std::string& name_or_file, const std::vector<std::string>& overrides) {
   for (const auto& builtin : builtin_scenes())
     if (name_or_file == builtin.name) return parse(builtin.ini, builtin.name, overrides);
-  std::ifstream file(name_or_file);
+  // A directory opens, and reads as nothing: the defaults' scene.
+  if (std::error_code ec; std::filesystem::is_directory(name_or_file, ec))
+    throw ConfigError("no scene '" + name_or_file + "': it is a directory, not a scene file");
+  std::ifstream file(name_or_file, std::ios::binary);
   if (!file) {
     std::vector<std::string_view> names;
     for (const auto& builtin : builtin_scenes()) names.emplace_back(builtin.name);
@@ -238,9 +249,18 @@ Scene Scene::load(const std::string& name_or_file, const std::vector<std::string
                       "': not a built-in scene (see 'sphtube init --list') and not a readable file" +
                       did_you_mean(name_or_file, names));
   }
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse(text.str(), name_or_file, overrides);
+  // Read in blocks up to a bound, as a FIFO (bash's <(...)) is a scene file
+  // too, and /dev/zero would never end.
+  std::string text;
+  std::array<char, kSceneReadBlock> block{};
+  while (file.read(block.data(), block.size()) || file.gcount() > 0) {
+    text.append(block.data(), static_cast<std::size_t>(file.gcount()));
+    if (text.size() > kMaxSceneBytes)
+      throw ConfigError("scene '" + name_or_file + "': more than " + std::to_string(kMaxSceneBytes) +
+                        " bytes, which no scene file is");
+  }
+  if (file.bad()) throw ConfigError("scene '" + name_or_file + "': cannot read it");
+  return parse(text, name_or_file, overrides);
 }
 
 Scene Scene::from_entries(const std::vector<std::pair<std::string, std::string>>& entries,
@@ -299,6 +319,9 @@ std::string Scene::to_ini() const {
 
 void Scene::resolve() {
   const Sources sources(values_, where_, origin_);
+  for (const auto& [key, value] : values_)
+    if (value.find_first_of(kLineBreaks) != std::string::npos)
+      throw sources.error(key, "the value holds a line break or NUL, which a snapshot cannot store");
   SceneParams p{};
   for (const auto& row : scene_table::rows()) row.apply(values_.at(row.key.name), sources.where(row.key.name), p);
   check_domain(p, sources);

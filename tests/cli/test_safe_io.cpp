@@ -402,6 +402,19 @@ TEST_CASE("run --checkpoint-every keeps a whole snapshot on disk while it runs",
   CHECK(contains(r.err, "--checkpoint-every needs an output file"));
 }
 
+namespace {
+
+// `command` fails with `status`, says `message` on stderr, and leaves no
+// out.csv.
+void expect_refused(const Scratch& s, const std::string& command, int status, const std::string& message) {
+  const auto r = s.sh(command);
+  CHECK(r.status == status);
+  CHECK(contains(r.err, message));
+  CHECK_FALSE(s.exists("out.csv"));
+}
+
+}  // namespace
+
 TEST_CASE("a FIFO named NAME.so on the plugin path is passed over without being opened", "[cli][safe-io]") {
   Scratch s;
   std::filesystem::create_directory(s.path("plugins"));
@@ -415,4 +428,35 @@ TEST_CASE("a FIFO named NAME.so on the plugin path is passed over without being 
   const auto r = s.sh("SPHTUBE_PLUGIN_PATH=plugins: timeout 20 SPHTUBE init -n 40 -o out.csv");
   CHECK(r.status == 0);
   CHECK(s.sh("SPHTUBE_PLUGIN_PATH=plugins: timeout 20 SPHTUBE compare out.csv").status == 0);
+}
+
+TEST_CASE("init --scene names a directory or an endless file in its error", "[cli][safe-io]") {
+  Scratch s;
+  std::filesystem::create_directory(s.path("scenes"));
+  struct Case {
+    std::string scene, message;
+  };
+  // A directory read as no text at all, which was the default scene; and
+  // /dev/zero (read, never written) never ended.
+  for (const auto& c : {Case{"scenes", "no scene 'scenes': it is a directory, not a scene file"},
+                        Case{"/dev/zero", "scene '/dev/zero': more than 1048576 bytes, which no scene file is"}}) {
+    INFO(c.scene);
+    expect_refused(s, "timeout 20 SPHTUBE init --scene " + c.scene + " -o out.csv", 1,
+                   "sphtube init: error: " + c.message + "\n");
+  }
+  // A scene from a pipe is still a scene file.
+  CHECK(s.sh("SPHTUBE init --print-scene sod | sed 's/^n = .*/n = 40/' > tube.ini").status == 0);
+  CHECK(s.sh("cat tube.ini | SPHTUBE init --scene /dev/stdin -o out.csv").status == 0);
+}
+
+TEST_CASE("a line break in a --set value is refused naming the key", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 40 > in.csv").status == 0);
+  // The value went into the metadata as two lines, and the snapshot did not
+  // read back.
+  for (const std::string command : {"init -n 40 --set", "run in.csv --set"}) {
+    INFO(command);
+    expect_refused(s, "SPHTUBE " + command + " \"$(printf 'scene.name=a\\nb')\" -o out.csv", 2,
+                   "scene.name: the value holds a line break or NUL, which a snapshot cannot store\n");
+  }
 }
