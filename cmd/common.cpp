@@ -39,13 +39,40 @@ void print_help(const std::string& usage, const std::string& description, const 
   if (!epilog.empty()) std::cout << "\n" << epilog;
 }
 
+namespace {
+
+// text with its control characters written as C escapes.
+std::string escape_controls(const std::string& text) {
+  constexpr unsigned char kFirstPrintable = 0x20, kDelete = 0x7f;
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= kFirstPrintable && byte != kDelete) {
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", static_cast<unsigned>(byte));
+      out += code;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string history_line(const Context& ctx) {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm utc{};
   gmtime_r(&now, &utc);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return std::string(stamp) + ": " + ctx.command_line;
+  return std::string(stamp) + ": " + escape_controls(ctx.command_line);
 }
 
 Scene load_scene(const std::string& name_or_file, const std::vector<std::string>& overrides) {

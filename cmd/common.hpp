@@ -44,7 +44,9 @@ po::variables_map parse_options(const Args& args, const po::options_description&
 void print_help(const std::string& usage, const std::string& description, const po::options_description& options,
                 const std::string& epilog = "");
 
-// "<ISO-8601 UTC time>: <command line>" (NCO and samtools style).
+// "<ISO-8601 UTC time>: <command line>" (NCO and samtools style), on one
+// line: a line break, tab or other control character in an argument (a file
+// name may hold one) is written as \n, \r, \t or \xHH.
 std::string history_line(const Context& ctx);
 
 // The scene NAME_OR_FILE with --set overrides. A scene that is bad by itself

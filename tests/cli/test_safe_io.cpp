@@ -460,3 +460,13 @@ TEST_CASE("a line break in a --set value is refused naming the key", "[cli][safe
                    "scene.name: the value holds a line break or NUL, which a snapshot cannot store\n");
   }
 }
+
+TEST_CASE("a line break in an argument stays within the one history line", "[cli][safe-io]") {
+  Scratch s;
+  // The file name is a good one; the history records it as the C escape.
+  REQUIRE(s.sh("SPHTUBE init -n 40 -o \"$(printf 'a\\nb.csv')\"").status == 0);
+  const std::string snapshot = Scratch::read(s.path("a\nb.csv"));
+  CHECK(contains(snapshot, " -o a\\nb.csv\n"));
+  CHECK(s.sh("SPHTUBE run --t-end 0.01 \"$(printf 'a\\nb.csv')\" -o out.csv").status == 0);
+  CHECK(contains(Scratch::read(s.path("out.csv")), " -o a\\nb.csv\n"));
+}
