@@ -1,8 +1,11 @@
 #include "common.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -64,6 +67,10 @@ std::string escape_controls(const std::string& text) {
   return out;
 }
 
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void note_stop_signal(int signal) { stop_signal = signal; }
+
 }  // namespace
 
 std::string history_line(const Context& ctx) {
@@ -73,6 +80,29 @@ std::string history_line(const Context& ctx) {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
   return std::string(stamp) + ": " + escape_controls(ctx.command_line);
+}
+
+SignalGuard::SignalGuard(Reads reads) {
+  struct sigaction action {};
+  action.sa_handler = note_stop_signal;
+  action.sa_flags = static_cast<int>(SA_RESETHAND | (reads == Reads::kRestart ? SA_RESTART : 0u));
+  sigemptyset(&action.sa_mask);
+  for (std::size_t k = 0; k < kSignals.size(); ++k) {
+    sigaction(kSignals[k], nullptr, &previous_[k]);
+    if (previous_[k].sa_handler != SIG_IGN) sigaction(kSignals[k], &action, nullptr);
+  }
+}
+
+SignalGuard::~SignalGuard() {
+  for (std::size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &previous_[k], nullptr);
+}
+
+int SignalGuard::signal() noexcept { return stop_signal; }
+
+int exit_status_after(const Context& ctx, int signal) {
+  constexpr int kExitSignalBase = 128;
+  ctx.log->warn("stopped by SIG{}: no output written", sigabbrev_np(signal));
+  return kExitSignalBase + signal;
 }
 
 Scene load_scene(const std::string& name_or_file, const std::vector<std::string>& overrides) {

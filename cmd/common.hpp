@@ -2,6 +2,9 @@
 // (docs/INTERFACES.md, Command line), the logger, provenance.
 #pragma once
 
+#include <signal.h>
+
+#include <array>
 #include <boost/program_options.hpp>
 #include <memory>
 #include <stdexcept>
@@ -48,6 +51,33 @@ void print_help(const std::string& usage, const std::string& description, const 
 // line: a line break, tab or other control character in an argument (a file
 // name may hold one) is written as \n, \r, \t or \xHH.
 std::string history_line(const Context& ctx);
+
+// While a SignalGuard lives, SIGINT, SIGTERM and SIGHUP only ask the command
+// to stop (signal() says which came): it stops where its output is whole or
+// absent, its temporary file removed, and exits 128 + N (exit_status_after).
+// A second one kills as before (SA_RESETHAND), for a command stuck in a
+// write. With Reads::kInterrupt a blocked read (of a pipe) fails with EINTR
+// instead of waiting for more input, so that the command can stop at once.
+// A signal ignored when sphtube started (nohup, a shell's background job)
+// stays ignored.
+class SignalGuard {
+ public:
+  enum class Reads { kRestart, kInterrupt };
+  explicit SignalGuard(Reads reads = Reads::kRestart);
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+  ~SignalGuard();
+  // The signal that asked the command to stop, 0 if none.
+  static int signal() noexcept;
+
+ private:
+  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
+  std::array<struct sigaction, kSignals.size()> previous_{};
+};
+
+// The exit status of a command stopped by `signal` (128 + N, bash(1), EXIT
+// STATUS), after a warning that it wrote nothing.
+int exit_status_after(const Context& ctx, int signal);
 
 // The scene NAME_OR_FILE with --set overrides. A scene that is bad by itself
 // is its file's error (exit 1); one that is good until the overrides are

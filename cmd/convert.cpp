@@ -27,16 +27,28 @@ int cmd_convert(const Context& ctx, const Args& args) {
   }
   const std::string input = vm["input"].as<std::string>();
   refuse_terminal_input(ctx, input);
+  // A signal also ends a read of a pipe that waits for the next snapshot.
+  const SignalGuard stop(SignalGuard::Reads::kInterrupt);
   auto writer = open_snapshot_writer(vm["output"].as<std::string>(), write_options(vm));
   // One history line for the whole stream, taken once: the clock may tick
   // between snapshots, and a netCDF file has one history for all of them.
   const std::string history = history_line(ctx);
-  // One snapshot at a time: a long run's stream need not fit in memory.
-  for_each_snapshot(input, selection_of(vm), [&](Snapshot& snapshot) {
-    if (!vm.count("no-history")) snapshot.history.push_back(history);
-    writer->write(snapshot);
-    ctx.log->debug("copied the snapshot at t = {}, step {}", format_double(snapshot.time), snapshot.step);
-  });
+  struct Stopped {};
+  try {
+    // One snapshot at a time: a long run's stream need not fit in memory.
+    for_each_snapshot(input, selection_of(vm), [&](Snapshot& snapshot) {
+      if (!vm.count("no-history")) snapshot.history.push_back(history);
+      writer->write(snapshot);
+      ctx.log->debug("copied the snapshot at t = {}, step {}", format_double(snapshot.time), snapshot.step);
+      if (SignalGuard::signal()) throw Stopped{};
+    });
+  } catch (...) {
+    // The read or write the signal interrupted failed: the signal is the news.
+    if (SignalGuard::signal()) return exit_status_after(ctx, SignalGuard::signal());
+    throw;
+  }
+  // Uncommitted, the writer removes its temporary file.
+  if (SignalGuard::signal()) return exit_status_after(ctx, SignalGuard::signal());
   writer->commit();
   return 0;
 }

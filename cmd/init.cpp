@@ -67,10 +67,14 @@ int cmd_init(const Context& ctx, const Args& args) {
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
   if (vm.count("n")) overrides.push_back("particles.n=" + std::to_string(vm["n"].as<long>()));
   const Scene scene = load_scene(vm["scene"].as<std::string>(), overrides);
+  const SignalGuard stop;
   Snapshot snapshot = make_initial_snapshot(scene);
   add_history(snapshot, ctx, vm);
+  if (SignalGuard::signal()) return exit_status_after(ctx, SignalGuard::signal());
   auto writer = open_snapshot_writer(vm["output"].as<std::string>(), write_options(vm));
   writer->write(snapshot);
+  // Uncommitted, the writer removes its temporary file.
+  if (SignalGuard::signal()) return exit_status_after(ctx, SignalGuard::signal());
   writer->commit();
   ctx.log->debug("{} particles for scene '{}'", snapshot.particles.size(), scene.params().name);
   return 0;

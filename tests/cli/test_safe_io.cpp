@@ -404,6 +404,13 @@ TEST_CASE("run --checkpoint-every keeps a whole snapshot on disk while it runs",
 
 namespace {
 
+// Waits for `pid` and returns its exit status, -1 if a signal killed it.
+int exit_status_of(pid_t pid) {
+  int raw = 0;
+  if (waitpid(pid, &raw, 0) != pid) return -1;
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
 // `command` fails with `status`, says `message` on stderr, and leaves no
 // out.csv.
 void expect_refused(const Scratch& s, const std::string& command, int status, const std::string& message) {
@@ -414,6 +421,51 @@ void expect_refused(const Scratch& s, const std::string& command, int status, co
 }
 
 }  // namespace
+
+TEST_CASE("a signal during init -o leaves no output and no temporary", "[cli][safe-io]") {
+  Scratch s;
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    INFO("signal " << sig);
+    // Rendering this many rows takes about a second (measured: 1.2 s for
+    // 5e5 at -O2): the signal comes while the temporary is being written.
+    const pid_t pid = start(s, "-q init -n 500000 -o out.csv 2> err");
+    REQUIRE(pid > 0);
+    constexpr auto kPoll = std::chrono::milliseconds(1);
+    for (int k = 0; k < 20000 && temporaries(s) == 0; ++k) std::this_thread::sleep_for(kPoll);
+    REQUIRE(temporaries(s) == 1);
+    REQUIRE(kill(pid, sig) == 0);
+    CHECK(exit_status_of(pid) == 128 + sig);
+    CHECK(temporaries(s) == 0);
+    CHECK_FALSE(s.exists("out.csv"));
+    CHECK(contains(Scratch::read(s.path("err")), "stopped by SIG"));
+  }
+}
+
+TEST_CASE("a signal stops convert waiting on a pipe, with no output and no temporary", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 40 > one.csv").status == 0);
+  const std::string snapshot = Scratch::read(s.path("one.csv"));
+  REQUIRE(mkfifo(s.path("in.fifo").c_str(), 0600) == 0);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    INFO("signal " << sig);
+    const pid_t pid = start(s, "-q convert -o out.nc < in.fifo 2> err");
+    REQUIRE(pid > 0);
+    // One snapshot in, and the pipe left open: convert waits for the next.
+    const int fifo = open(s.path("in.fifo").c_str(), O_WRONLY);
+    REQUIRE(fifo >= 0);
+    REQUIRE(write(fifo, snapshot.data(), snapshot.size()) == static_cast<ssize_t>(snapshot.size()));
+    constexpr auto kPoll = std::chrono::milliseconds(10), kRead = std::chrono::milliseconds(200);
+    for (int k = 0; k < 1000 && temporaries(s) == 0; ++k) std::this_thread::sleep_for(kPoll);
+    REQUIRE(temporaries(s) == 1);
+    std::this_thread::sleep_for(kRead);
+    REQUIRE(kill(pid, sig) == 0);
+    CHECK(exit_status_of(pid) == 128 + sig);
+    close(fifo);
+    CHECK(temporaries(s) == 0);
+    CHECK_FALSE(s.exists("out.nc"));
+    CHECK(contains(Scratch::read(s.path("err")), "stopped by SIG"));
+  }
+}
 
 TEST_CASE("a FIFO named NAME.so on the plugin path is passed over without being opened", "[cli][safe-io]") {
   Scratch s;
