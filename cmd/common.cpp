@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <string_view>
 #include <unistd.h>
 
 #include "sphtube/error.hpp"
@@ -17,6 +18,39 @@
 
 namespace sphtube::cli {
 
+namespace {
+
+// Boost fills the placeholders of its messages (%value%, %canonical_option%,
+// ...) with the arguments until none is left (Boost 1.74,
+// error_with_option_name::replace_token), so an argument holding one, as
+// '--time %value%' does, made what() loop forever. Such an argument is shown
+// with a backslash before each %.
+class PlaceholderFree : public po::error_with_option_name {
+ public:
+  static void defuse(po::error_with_option_name& e) {
+    for (auto& [name, text] : e.*(&PlaceholderFree::m_substitutions))
+      if (holds_placeholder(text)) text = escaped(text);
+  }
+
+ private:
+  static bool holds_placeholder(const std::string& text) {
+    for (auto open = text.find('%'); open != std::string::npos; open = text.find('%', open + 1)) {
+      const auto close = text.find('%', open + 1);
+      if (close == std::string::npos) return false;
+      const auto name = std::string_view(text).substr(open + 1, close - open - 1);
+      if (!name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string_view::npos) return true;
+    }
+    return false;
+  }
+  static std::string escaped(const std::string& text) {
+    std::string out;
+    for (const char c : text) out += c == '%' ? std::string("\\%") : std::string(1, c);
+    return out;
+  }
+};
+
+}  // namespace
+
 po::variables_map parse_options(const Args& args, const po::options_description& options,
                                 const po::positional_options_description& positional) {
   po::variables_map vm;
@@ -24,6 +58,9 @@ po::variables_map parse_options(const Args& args, const po::options_description&
     const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
     po::store(po::command_line_parser(args).options(options).positional(positional).style(style).run(), vm);
     po::notify(vm);
+  } catch (po::error_with_option_name& e) {
+    PlaceholderFree::defuse(e);
+    throw UsageError(e.what());
   } catch (const po::error& e) {
     throw UsageError(e.what());
   }

@@ -522,3 +522,23 @@ TEST_CASE("a line break in an argument stays within the one history line", "[cli
   CHECK(s.sh("SPHTUBE run --t-end 0.01 \"$(printf 'a\\nb.csv')\" -o out.csv").status == 0);
   CHECK(contains(Scratch::read(s.path("out.csv")), " -o a\\nb.csv\n"));
 }
+
+// Fuzz findings (tests/fuzz): each input is also in its target's corpus.
+
+TEST_CASE("an argument holding a placeholder of Boost's messages is reported, not looped on", "[cli][safe-io]") {
+  Scratch s;
+  // Boost filled '%value%' with the value '%value%' forever (riemann_args).
+  struct Case {
+    std::string command, message;
+  };
+  const std::vector<Case> cases = {
+      {"riemann -t %value%", "sphtube riemann: the argument ('\\%value\\%') for option '--time'"},
+      {"init --%canonical_option%", "sphtube init: unrecognised option '--\\%canonical_option\\%'"},
+      {"run --t-end 5%", "sphtube run: the argument ('5%') for option '--t-end'"}};
+  for (const auto& c : cases) {
+    INFO(c.command);
+    const auto r = s.sh("timeout 20 SPHTUBE " + c.command + " < /dev/null");
+    CHECK(r.status == 2);
+    CHECK(r.err.rfind(c.message, 0) == 0);
+  }
+}
