@@ -131,6 +131,11 @@ class Reader {
       const auto meta = sphtube::split_key_value(std::string_view(line).substr(1));
       if (line.size() < 2 || line[1] != ' ' || !meta || meta->first.empty())
         fail("malformed metadata line (expected '# key = value'): '" + line + "'");
+      // A NUL would cut the value short at the C ABI, and a carriage return
+      // is dropped at the end of a line: neither would read back the same.
+      if (const auto at = line.find_first_of(std::string_view("\r\0", 2)); at != std::string::npos)
+        fail_at(at + 1,
+                std::string("a metadata line cannot hold a ") + (line[at] == '\r' ? "carriage return" : "NUL byte"));
       keys_.emplace_back(meta->first.substr(1));
       values_.emplace_back(meta->second);
       meta_lines_.push_back(lines_.number());

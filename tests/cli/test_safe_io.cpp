@@ -542,3 +542,17 @@ TEST_CASE("an argument holding a placeholder of Boost's messages is reported, no
     CHECK(r.err.rfind(c.message, 0) == 0);
   }
 }
+
+TEST_CASE("a CSV metadata line holding a NUL byte or a carriage return is refused", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 20 --no-history -o good.csv").status == 0);
+  const std::string good = Scratch::read(s.path("good.csv"));
+  // The NUL cut the value short at the C ABI, so the snapshot did not read
+  // back as it was read (csv_reader).
+  for (const auto& bad : {std::string("sod\0x", 5), std::string("sod\rx")}) {
+    const auto at = good.find("# scene.name = sod\n");
+    REQUIRE(at != std::string::npos);
+    s.write("bad.csv", good.substr(0, at) + "# scene.name = " + bad + "\n" + good.substr(at + 19));
+    expect_refused(s, "SPHTUBE convert bad.csv -o out.csv", 1, "bad.csv:3:19: a metadata line cannot hold a ");
+  }
+}
