@@ -289,6 +289,7 @@ class Reader {
     keys_ = global_keys_;
     values_ = global_values_;
     const auto add = [&](const std::string& key, const std::string& value) {
+      expect_one_line(key, value);
       keys_.push_back(key);
       values_.push_back(value);
     };
@@ -338,6 +339,8 @@ class Reader {
     std::string value(length, '\0');
     nc_check(nc_get_att_text(file_.id(), var, name, value.data()), name_ + ": cannot read the attribute '" + name + "'",
              SPHTUBE_INPUT_ERROR);
+    // C writers (ncgen among them: "" is one NUL) may count the terminating NUL.
+    while (!value.empty() && value.back() == '\0') value.pop_back();
     return value;
   }
 
@@ -395,7 +398,15 @@ class Reader {
     }
   }
 
+  // A metadata value is one line of text in every format (a CSV metadata
+  // line), and a NUL would cut it short at the C ABI.
+  void expect_one_line(const std::string& key, const std::string& value) const {
+    if (value.find_first_of(std::string_view("\n\r\0", 3)) != std::string::npos)
+      fail("'" + key + "' holds a line break or NUL byte, which a snapshot's metadata cannot");
+  }
+
   void add_global(const std::string& key, const std::string& value) {
+    expect_one_line(key, value);
     global_keys_.push_back(key);
     global_values_.push_back(value);
   }

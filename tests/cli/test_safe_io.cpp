@@ -556,3 +556,15 @@ TEST_CASE("a CSV metadata line holding a NUL byte or a carriage return is refuse
     expect_refused(s, "SPHTUBE convert bad.csv -o out.csv", 1, "bad.csv:3:19: a metadata line cannot hold a ");
   }
 }
+
+TEST_CASE("a netCDF text attribute holding a line break is refused, not written as two CSV lines", "[cli][safe-io]") {
+  Scratch s;
+  // source = "a\nb" became two metadata lines of the CSV (netcdf_reader).
+  REQUIRE(s.sh("SPHTUBE init -n 20 --no-history -o good.nc && ncdump good.nc > good.cdl").status == 0);
+  const std::string with_newline = "sed 's/:source = \"sphtube [^\"]*\"/:source = \"a\\\\nb\"/' good.cdl";
+  REQUIRE(s.sh(with_newline + " | ncgen -4 -o bad.nc").status == 0);
+  REQUIRE(contains(s.sh("ncdump -h bad.nc").out, ":source = \"a\\n"));
+  expect_refused(s, "SPHTUBE convert bad.nc -o out.csv", 1,
+                 "sphtube convert: error: bad.nc: 'source' holds a line break or NUL byte, which a snapshot's "
+                 "metadata cannot\n");
+}
