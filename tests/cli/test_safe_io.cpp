@@ -44,6 +44,18 @@ bool is_char_device(const Scratch& s, const std::string& name) {
   return lstat(s.path(name).c_str(), &info) == 0 && S_ISCHR(info.st_mode);
 }
 
+// The shell's bound on the memory of the command after it: 2 GB of address
+// space; where sphtube is built with AddressSanitizer, which reserves
+// terabytes of address space at start (scripts/sanitize.sh), no single
+// allocation over 500 MB instead (a column of 10^8 doubles is 800 MB).
+std::string memory_bound() {
+#if defined(__SANITIZE_ADDRESS__)
+  return "ASAN_OPTIONS=${ASAN_OPTIONS:-}:max_allocation_size_mb=500 ";
+#else
+  return "ulimit -v 2000000; ";
+#endif
+}
+
 std::size_t temporaries(const Scratch& s) {
   std::size_t n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(s.dir()))
@@ -339,9 +351,9 @@ TEST_CASE("a count in the metadata is not allocated before the rows are there", 
   Scratch s;
   REQUIRE(s.sh("SPHTUBE init -n 40 --no-history > good.csv").status == 0);
   s.write("big.csv", edited_count(Scratch::read(s.path("good.csv")), "100000000"));
-  // 8 columns of 10^8 doubles are 6.4 GB; 2 GB of address space is plenty
-  // for the reader that grows with the rows.
-  const auto r = s.sh("ulimit -v 2000000; SPHTUBE compare big.csv");
+  // 8 columns of 10^8 doubles are 6.4 GB; the bound is plenty for the
+  // reader that grows with the rows.
+  const auto r = s.sh(memory_bound() + "SPHTUBE compare big.csv");
   CHECK(r.status == 1);
   CHECK(contains(r.err, "big.csv:"));
   CHECK(contains(r.err, "truncated stream: 40 of 100000000 particle rows"));
@@ -366,9 +378,9 @@ TEST_CASE("the netCDF reader refuses fill values, negative p, and dimensions the
   for (const auto& c : cases) {
     INFO(c.name);
     REQUIRE(s.sh(c.make + " | ncgen -4 -o bad.nc").status == 0);
-    // 2 GB of address space: the 6.4 GB of zeros a reader that trusted the
-    // dimensions would allocate fail at once instead of filling the machine.
-    const auto r = s.sh("ulimit -v 2000000; SPHTUBE compare bad.nc");
+    // The 6.4 GB of zeros a reader that trusted the dimensions would
+    // allocate fail at once instead of filling the machine.
+    const auto r = s.sh(memory_bound() + "SPHTUBE compare bad.nc");
     CHECK(r.status == 1);
     CHECK(r.err.rfind("sphtube compare: error: bad.nc: " + c.message, 0) == 0);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
