@@ -453,7 +453,7 @@ TEST_CASE("a signal during init -o leaves no output and no temporary", "[cli][sa
   }
 }
 
-TEST_CASE("a signal stops convert waiting on a pipe, with no output and no temporary", "[cli][safe-io]") {
+TEST_CASE("a signal stops convert waiting on a pipe with no output and no temporary", "[cli][safe-io]") {
   Scratch s;
   REQUIRE(s.sh("SPHTUBE init -n 40 > one.csv").status == 0);
   const std::string snapshot = Scratch::read(s.path("one.csv"));
@@ -537,7 +537,7 @@ TEST_CASE("a line break in an argument stays within the one history line", "[cli
 
 // Fuzz findings (tests/fuzz): each input is also in its target's corpus.
 
-TEST_CASE("an argument holding a placeholder of Boost's messages is reported, not looped on", "[cli][safe-io]") {
+TEST_CASE("an argument holding a placeholder of the option parser is reported and not looped on", "[cli][safe-io]") {
   Scratch s;
   // Boost filled '%value%' with the value '%value%' forever (riemann_args).
   struct Case {
@@ -569,7 +569,7 @@ TEST_CASE("a CSV metadata line holding a NUL byte or a carriage return is refuse
   }
 }
 
-TEST_CASE("a netCDF text attribute holding a line break is refused, not written as two CSV lines", "[cli][safe-io]") {
+TEST_CASE("a netCDF text attribute holding a line break is refused and not written as two CSV lines", "[cli][safe-io]") {
   Scratch s;
   // source = "a\nb" became two metadata lines of the CSV (netcdf_reader).
   REQUIRE(s.sh("SPHTUBE init -n 20 --no-history -o good.nc && ncdump good.nc > good.cdl").status == 0);
