@@ -401,7 +401,8 @@ class Reader {
   // A metadata value is one line of text in every format (a CSV metadata
   // line), and a NUL would cut it short at the C ABI.
   void expect_one_line(const std::string& key, const std::string& value) const {
-    if (value.find_first_of(std::string_view("\n\r\0", 3)) != std::string::npos)
+    constexpr std::string_view kLineBreaks("\n\r\0", 3);
+    if (key.find_first_of(kLineBreaks) != std::string::npos || value.find_first_of(kLineBreaks) != std::string::npos)
       fail("'" + key + "' holds a line break or NUL byte, which a snapshot's metadata cannot");
   }
 
