@@ -1,12 +1,16 @@
 #include "common.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <iostream>
+#include <string_view>
 #include <unistd.h>
 
 #include "sphtube/error.hpp"
@@ -15,6 +19,39 @@
 
 namespace sphtube::cli {
 
+namespace {
+
+// Boost fills the placeholders of its messages (%value%, %canonical_option%,
+// ...) with the arguments until none is left (Boost 1.74,
+// error_with_option_name::replace_token), so an argument holding one, as
+// '--time %value%' does, made what() loop forever. Such an argument is shown
+// with a backslash before each %.
+class PlaceholderFree : public po::error_with_option_name {
+ public:
+  static void defuse(po::error_with_option_name& e) {
+    for (auto& [name, text] : e.*(&PlaceholderFree::m_substitutions))
+      if (holds_placeholder(text)) text = escaped(text);
+  }
+
+ private:
+  static bool holds_placeholder(const std::string& text) {
+    for (auto open = text.find('%'); open != std::string::npos; open = text.find('%', open + 1)) {
+      const auto close = text.find('%', open + 1);
+      if (close == std::string::npos) return false;
+      const auto name = std::string_view(text).substr(open + 1, close - open - 1);
+      if (!name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string_view::npos) return true;
+    }
+    return false;
+  }
+  static std::string escaped(const std::string& text) {
+    std::string out;
+    for (const char c : text) out += c == '%' ? std::string("\\%") : std::string(1, c);
+    return out;
+  }
+};
+
+}  // namespace
+
 po::variables_map parse_options(const Args& args, const po::options_description& options,
                                 const po::positional_options_description& positional) {
   po::variables_map vm;
@@ -22,6 +59,9 @@ po::variables_map parse_options(const Args& args, const po::options_description&
     const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
     po::store(po::command_line_parser(args).options(options).positional(positional).style(style).run(), vm);
     po::notify(vm);
+  } catch (po::error_with_option_name& e) {
+    PlaceholderFree::defuse(e);
+    throw UsageError(e.what());
   } catch (const po::error& e) {
     throw UsageError(e.what());
   }
@@ -58,6 +98,33 @@ std::time_t history_time() {
   return static_cast<std::time_t>(*seconds);
 }
 
+// text with its control characters written as C escapes.
+std::string escape_controls(const std::string& text) {
+  constexpr unsigned char kFirstPrintable = 0x20, kDelete = 0x7f;
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= kFirstPrintable && byte != kDelete) {
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", static_cast<unsigned>(byte));
+      out += code;
+    }
+  }
+  return out;
+}
+
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void note_stop_signal(int signal) { stop_signal = signal; }
+
 }  // namespace
 
 std::string history_line(const Context& ctx) {
@@ -66,7 +133,30 @@ std::string history_line(const Context& ctx) {
   gmtime_r(&now, &utc);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return std::string(stamp) + ": " + ctx.command_line;
+  return std::string(stamp) + ": " + escape_controls(ctx.command_line);
+}
+
+SignalGuard::SignalGuard(Reads reads) {
+  struct sigaction action {};
+  action.sa_handler = note_stop_signal;
+  action.sa_flags = static_cast<int>(SA_RESETHAND | (reads == Reads::kRestart ? SA_RESTART : 0u));
+  sigemptyset(&action.sa_mask);
+  for (std::size_t k = 0; k < kSignals.size(); ++k) {
+    sigaction(kSignals[k], nullptr, &previous_[k]);
+    if (previous_[k].sa_handler != SIG_IGN) sigaction(kSignals[k], &action, nullptr);
+  }
+}
+
+SignalGuard::~SignalGuard() {
+  for (std::size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &previous_[k], nullptr);
+}
+
+int SignalGuard::signal() noexcept { return stop_signal; }
+
+int exit_status_after(const Context& ctx, int signal) {
+  constexpr int kExitSignalBase = 128;
+  ctx.log->warn("stopped by SIG{}: no output written", sigabbrev_np(signal));
+  return kExitSignalBase + signal;
 }
 
 Scene load_scene(const std::string& name_or_file, const std::vector<std::string>& overrides) {

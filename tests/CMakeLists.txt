@@ -91,3 +91,5 @@ else()
   message(STATUS "no /usr/bin/python3 with xarray, netCDF4, pandas and matplotlib: the python_xarray test is "
                  "left out (apt-get install python3-xarray python3-netcdf4 python3-pandas python3-matplotlib)")
 endif()
+# The fuzz targets, replayed over their corpora (libFuzzer only with SPHTUBE_FUZZ).
+add_subdirectory(fuzz)

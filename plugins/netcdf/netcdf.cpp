@@ -366,6 +366,7 @@ class Reader {
     keys_ = global_keys_;
     values_ = global_values_;
     const auto add = [&](const std::string& key, const std::string& value) {
+      expect_one_line(key, value);
       keys_.push_back(key);
       values_.push_back(value);
     };
@@ -413,6 +414,8 @@ class Reader {
     std::string value(length, '\0');
     nc_check(nc_get_att_text(file_.id(), var, name, value.data()), name_ + ": cannot read the attribute '" + name + "'",
              SPHTUBE_INPUT_ERROR);
+    // C writers (ncgen among them: "" is one NUL) may count the terminating NUL.
+    while (!value.empty() && value.back() == '\0') value.pop_back();
     return value;
   }
 
@@ -539,7 +542,16 @@ class Reader {
     }
   }
 
+  // A metadata value is one line of text in every format (a CSV metadata
+  // line), and a NUL would cut it short at the C ABI.
+  void expect_one_line(const std::string& key, const std::string& value) const {
+    constexpr std::string_view kLineBreaks("\n\r\0", 3);
+    if (key.find_first_of(kLineBreaks) != std::string::npos || value.find_first_of(kLineBreaks) != std::string::npos)
+      fail("'" + key + "' holds a line break or NUL byte, which a snapshot's metadata cannot");
+  }
+
   void add_global(const std::string& key, const std::string& value) {
+    expect_one_line(key, value);
     global_keys_.push_back(key);
     global_values_.push_back(value);
   }

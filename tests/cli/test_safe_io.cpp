@@ -44,6 +44,18 @@ bool is_char_device(const Scratch& s, const std::string& name) {
   return lstat(s.path(name).c_str(), &info) == 0 && S_ISCHR(info.st_mode);
 }
 
+// The shell's bound on the memory of the command after it: 2 GB of address
+// space; where sphtube is built with AddressSanitizer, which reserves
+// terabytes of address space at start (scripts/sanitize.sh), no single
+// allocation over 500 MB instead (a column of 10^8 doubles is 800 MB).
+std::string memory_bound() {
+#if defined(__SANITIZE_ADDRESS__)
+  return "ASAN_OPTIONS=${ASAN_OPTIONS:-}:max_allocation_size_mb=500 ";
+#else
+  return "ulimit -v 2000000; ";
+#endif
+}
+
 std::size_t temporaries(const Scratch& s) {
   std::size_t n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(s.dir()))
@@ -339,9 +351,9 @@ TEST_CASE("a count in the metadata is not allocated before the rows are there", 
   Scratch s;
   REQUIRE(s.sh("SPHTUBE init -n 40 --no-history > good.csv").status == 0);
   s.write("big.csv", edited_count(Scratch::read(s.path("good.csv")), "100000000"));
-  // 8 columns of 10^8 doubles are 6.4 GB; 2 GB of address space is plenty
-  // for the reader that grows with the rows.
-  const auto r = s.sh("ulimit -v 2000000; SPHTUBE compare big.csv");
+  // 8 columns of 10^8 doubles are 6.4 GB; the bound is plenty for the
+  // reader that grows with the rows.
+  const auto r = s.sh(memory_bound() + "SPHTUBE compare big.csv");
   CHECK(r.status == 1);
   CHECK(contains(r.err, "big.csv:"));
   CHECK(contains(r.err, "truncated stream: 40 of 100000000 particle rows"));
@@ -366,9 +378,9 @@ TEST_CASE("the netCDF reader refuses fill values, negative p, and dimensions the
   for (const auto& c : cases) {
     INFO(c.name);
     REQUIRE(s.sh(c.make + " | ncgen -4 -o bad.nc").status == 0);
-    // 2 GB of address space: the 6.4 GB of zeros a reader that trusted the
-    // dimensions would allocate fail at once instead of filling the machine.
-    const auto r = s.sh("ulimit -v 2000000; SPHTUBE compare bad.nc");
+    // The 6.4 GB of zeros a reader that trusted the dimensions would
+    // allocate fail at once instead of filling the machine.
+    const auto r = s.sh(memory_bound() + "SPHTUBE compare bad.nc");
     CHECK(r.status == 1);
     CHECK(r.err.rfind("sphtube compare: error: bad.nc: " + c.message, 0) == 0);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
@@ -400,4 +412,171 @@ TEST_CASE("run --checkpoint-every keeps a whole snapshot on disk while it runs",
   const auto r = s.sh("SPHTUBE init -n 40 | SPHTUBE run --checkpoint-every 0.01");
   CHECK(r.status == 2);
   CHECK(contains(r.err, "--checkpoint-every needs an output file"));
+}
+
+namespace {
+
+// Waits for `pid` and returns its exit status, -1 if a signal killed it.
+int exit_status_of(pid_t pid) {
+  int raw = 0;
+  if (waitpid(pid, &raw, 0) != pid) return -1;
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+// `command` fails with `status`, says `message` on stderr, and leaves no
+// out.csv.
+void expect_refused(const Scratch& s, const std::string& command, int status, const std::string& message) {
+  const auto r = s.sh(command);
+  CHECK(r.status == status);
+  CHECK(contains(r.err, message));
+  CHECK_FALSE(s.exists("out.csv"));
+}
+
+}  // namespace
+
+TEST_CASE("a signal during init -o leaves no output and no temporary", "[cli][safe-io]") {
+  Scratch s;
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    INFO("signal " << sig);
+    // Rendering this many rows takes about a second (measured: 1.2 s for
+    // 5e5 at -O2): the signal comes while the temporary is being written.
+    const pid_t pid = start(s, "-q init -n 500000 -o out.csv 2> err");
+    REQUIRE(pid > 0);
+    constexpr auto kPoll = std::chrono::milliseconds(1);
+    for (int k = 0; k < 20000 && temporaries(s) == 0; ++k) std::this_thread::sleep_for(kPoll);
+    REQUIRE(temporaries(s) == 1);
+    REQUIRE(kill(pid, sig) == 0);
+    CHECK(exit_status_of(pid) == 128 + sig);
+    CHECK(temporaries(s) == 0);
+    CHECK_FALSE(s.exists("out.csv"));
+    CHECK(contains(Scratch::read(s.path("err")), "stopped by SIG"));
+  }
+}
+
+TEST_CASE("a signal stops convert waiting on a pipe with no output and no temporary", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 40 > one.csv").status == 0);
+  const std::string snapshot = Scratch::read(s.path("one.csv"));
+  REQUIRE(mkfifo(s.path("in.fifo").c_str(), 0600) == 0);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    INFO("signal " << sig);
+    const pid_t pid = start(s, "-q convert -o out.nc < in.fifo 2> err");
+    REQUIRE(pid > 0);
+    // One snapshot in, and the pipe left open: convert waits for the next.
+    const int fifo = open(s.path("in.fifo").c_str(), O_WRONLY);
+    REQUIRE(fifo >= 0);
+    REQUIRE(write(fifo, snapshot.data(), snapshot.size()) == static_cast<ssize_t>(snapshot.size()));
+    constexpr auto kPoll = std::chrono::milliseconds(10), kRead = std::chrono::milliseconds(200);
+    for (int k = 0; k < 1000 && temporaries(s) == 0; ++k) std::this_thread::sleep_for(kPoll);
+    REQUIRE(temporaries(s) == 1);
+    std::this_thread::sleep_for(kRead);
+    REQUIRE(kill(pid, sig) == 0);
+    CHECK(exit_status_of(pid) == 128 + sig);
+    close(fifo);
+    CHECK(temporaries(s) == 0);
+    CHECK_FALSE(s.exists("out.nc"));
+    CHECK(contains(Scratch::read(s.path("err")), "stopped by SIG"));
+  }
+}
+
+TEST_CASE("a FIFO named NAME.so on the plugin path is passed over without being opened", "[cli][safe-io]") {
+  Scratch s;
+  std::filesystem::create_directory(s.path("plugins"));
+  // One shadowing the built-in csv.so, one of a format of its own.
+  for (const std::string name : {"csv.so", "fifo.so"})
+    REQUIRE(mkfifo(s.path("plugins/" + name).c_str(), 0600) == 0);
+  // timeout: dlopen waited forever on the FIFO for a writer.
+  const auto listing = s.sh("SPHTUBE_PLUGIN_PATH=plugins: timeout 20 SPHTUBE plugins");
+  CHECK(listing.status == 0);
+  CHECK(contains(listing.out, "not a regular file"));
+  const auto r = s.sh("SPHTUBE_PLUGIN_PATH=plugins: timeout 20 SPHTUBE init -n 40 -o out.csv");
+  CHECK(r.status == 0);
+  CHECK(s.sh("SPHTUBE_PLUGIN_PATH=plugins: timeout 20 SPHTUBE compare out.csv").status == 0);
+}
+
+TEST_CASE("init --scene names a directory or an endless file in its error", "[cli][safe-io]") {
+  Scratch s;
+  std::filesystem::create_directory(s.path("scenes"));
+  struct Case {
+    std::string scene, message;
+  };
+  // A directory read as no text at all, which was the default scene; and
+  // /dev/zero (read, never written) never ended.
+  for (const auto& c : {Case{"scenes", "no scene 'scenes': it is a directory, not a scene file"},
+                        Case{"/dev/zero", "scene '/dev/zero': more than 1048576 bytes, which no scene file is"}}) {
+    INFO(c.scene);
+    expect_refused(s, "timeout 20 SPHTUBE init --scene " + c.scene + " -o out.csv", 1,
+                   "sphtube init: error: " + c.message + "\n");
+  }
+  // A scene from a pipe is still a scene file.
+  CHECK(s.sh("SPHTUBE init --print-scene sod | sed 's/^n = .*/n = 40/' > tube.ini").status == 0);
+  CHECK(s.sh("cat tube.ini | SPHTUBE init --scene /dev/stdin -o out.csv").status == 0);
+}
+
+TEST_CASE("a line break in a --set value is refused naming the key", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 40 > in.csv").status == 0);
+  // The value went into the metadata as two lines, and the snapshot did not
+  // read back.
+  for (const std::string command : {"init -n 40 --set", "run in.csv --set"}) {
+    INFO(command);
+    expect_refused(s, "SPHTUBE " + command + " \"$(printf 'scene.name=a\\nb')\" -o out.csv", 2,
+                   "scene.name: the value holds a line break or NUL, which a snapshot cannot store\n");
+  }
+}
+
+TEST_CASE("a line break in an argument stays within the one history line", "[cli][safe-io]") {
+  Scratch s;
+  // The file name is a good one; the history records it as the C escape.
+  REQUIRE(s.sh("SPHTUBE init -n 40 -o \"$(printf 'a\\nb.csv')\"").status == 0);
+  const std::string snapshot = Scratch::read(s.path("a\nb.csv"));
+  CHECK(contains(snapshot, " -o a\\nb.csv\n"));
+  CHECK(s.sh("SPHTUBE run --t-end 0.01 \"$(printf 'a\\nb.csv')\" -o out.csv").status == 0);
+  CHECK(contains(Scratch::read(s.path("out.csv")), " -o a\\nb.csv\n"));
+}
+
+// Fuzz findings (tests/fuzz): each input is also in its target's corpus.
+
+TEST_CASE("an argument holding a placeholder of the option parser is reported and not looped on", "[cli][safe-io]") {
+  Scratch s;
+  // Boost filled '%value%' with the value '%value%' forever (riemann_args).
+  struct Case {
+    std::string command, message;
+  };
+  const std::vector<Case> cases = {
+      {"riemann -t %value%", "sphtube riemann: the argument ('\\%value\\%') for option '--time'"},
+      {"init --%canonical_option%", "sphtube init: unrecognised option '--\\%canonical_option\\%'"},
+      {"run --t-end 5%", "sphtube run: the argument ('5%') for option '--t-end'"}};
+  for (const auto& c : cases) {
+    INFO(c.command);
+    const auto r = s.sh("timeout 20 SPHTUBE " + c.command + " < /dev/null");
+    CHECK(r.status == 2);
+    CHECK(r.err.rfind(c.message, 0) == 0);
+  }
+}
+
+TEST_CASE("a CSV metadata line holding a NUL byte or a carriage return is refused", "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 20 --no-history -o good.csv").status == 0);
+  const std::string good = Scratch::read(s.path("good.csv"));
+  // The NUL cut the value short at the C ABI, so the snapshot did not read
+  // back as it was read (csv_reader).
+  for (const auto& bad : {std::string("sod\0x", 5), std::string("sod\rx")}) {
+    const auto at = good.find("# scene.name = sod\n");
+    REQUIRE(at != std::string::npos);
+    s.write("bad.csv", good.substr(0, at) + "# scene.name = " + bad + "\n" + good.substr(at + 19));
+    expect_refused(s, "SPHTUBE convert bad.csv -o out.csv", 1, "bad.csv:3:19: a metadata line cannot hold a ");
+  }
+}
+
+TEST_CASE("a netCDF text attribute holding a line break is refused and not written as two CSV lines", "[cli][safe-io]") {
+  Scratch s;
+  // source = "a\nb" became two metadata lines of the CSV (netcdf_reader).
+  REQUIRE(s.sh("SPHTUBE init -n 20 --no-history -o good.nc && ncdump good.nc > good.cdl").status == 0);
+  const std::string with_newline = "sed 's/:source = \"sphtube [^\"]*\"/:source = \"a\\\\nb\"/' good.cdl";
+  REQUIRE(s.sh(with_newline + " | ncgen -4 -o bad.nc").status == 0);
+  REQUIRE(contains(s.sh("ncdump -h bad.nc").out, ":source = \"a\\n"));
+  expect_refused(s, "SPHTUBE convert bad.nc -o out.csv", 1,
+                 "sphtube convert: error: bad.nc: 'source' holds a line break or NUL byte, which a snapshot's "
+                 "metadata cannot\n");
 }
