@@ -485,7 +485,9 @@ class Reader {
                  SPHTUBE_INPUT_ERROR);
         const std::string value = text ? text : "";
         nc_free_string(1, &text);
-        if (!value.empty()) add(info.name, value);
+        if (value.empty()) continue;
+        expect_one_line(info.name, value);
+        add(info.name, value);
       }
     }
   }

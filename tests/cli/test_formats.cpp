@@ -346,3 +346,15 @@ TEST_CASE("a tidy CSV is one table for every snapshot with time and step as colu
   CHECK(r.status == 1);
   CHECK(contains(r.err, "the netcdf format takes no option 'tidy'"));
 }
+
+TEST_CASE("a netCDF run statistic holding a line break is refused", "[cli][formats]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 20 | SPHTUBE -q run --t-end 0.01 -o g.nc && ncdump g.nc | "
+               "sed 's/status = \"ok\"/status = \"o\\\\nk\"/' > g.cdl && ncgen -k nc4 -o bad.nc g.cdl")
+              .status == 0);
+  const auto r = s.sh("SPHTUBE convert bad.nc -o out.csv");
+  CHECK(r.status == 1);
+  CHECK(r.err == "sphtube convert: error: bad.nc: 'status' holds a line break or NUL byte, which a snapshot's "
+                 "metadata cannot\n");
+  CHECK_FALSE(s.exists("out.csv"));
+}
