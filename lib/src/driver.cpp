@@ -54,44 +54,46 @@ RunReport run(Simulation& sim, const RunOptions& opts) {
   }
   outputs.push_back(opts.t_end);
   const auto start = std::chrono::steady_clock::now();
-  ParticleState last_good = sim.state();
-  LastPass last_good_pass;
-  double last_good_time = sim.time();
-  long last_good_step = sim.step_count();
   const long first_step = sim.step_count();
-  try {
-    for (const double t_out : outputs) {
-      while (sim.time() < t_out) {
-        if (opts.stop_requested && opts.stop_requested()) {
-          report.interrupted = true;
-          break;
-        }
-        double dt = sim.allowed_dt();
-        const double remaining = t_out - sim.time();
-        // Land exactly on the output time; avoid a sliver step after a
-        // nearly full one by splitting the last two evenly.
-        if (dt >= remaining) {
-          dt = remaining;
-        } else if (dt > 0.5 * remaining) {
-          dt = 0.5 * remaining;
-        }
-        if (!(dt >= sim.dt_min()))
-          throw PhysicsError("step " + std::to_string(sim.step_count()) + ", t = " + format_double(sim.time()) +
-                                 ": the time step collapsed to " + format_double(dt),
-                             sim.step_count(), sim.time(), -1);
-        last_good = sim.state();
-        sim.save_last_pass(last_good_pass);
-        last_good_time = sim.time();
-        last_good_step = sim.step_count();
-        sim.step(dt == remaining ? t_out : sim.time() + dt);
-        if (opts.on_step) opts.on_step(sim.time(), sim.step_count());
+  // A failed run hands on the last state that passed every check: the one
+  // the failed step started from, or the current one when the driver
+  // itself stops before a step.
+  auto fail_with = [&](SavedStep good) {
+    if (opts.on_failure) opts.on_failure(good.state, good.pass, good.time, good.step);
+  };
+  for (const double t_out : outputs) {
+    while (sim.time() < t_out) {
+      if (opts.stop_requested && opts.stop_requested()) {
+        report.interrupted = true;
+        break;
       }
-      if (report.interrupted) break;
-      if (opts.on_output) opts.on_output(sim.state(), sim.time(), sim.step_count());
+      double dt = sim.allowed_dt();
+      const double remaining = t_out - sim.time();
+      // Land exactly on the output time; avoid a sliver step after a
+      // nearly full one by splitting the last two evenly.
+      if (dt >= remaining) {
+        dt = remaining;
+      } else if (dt > 0.5 * remaining) {
+        dt = 0.5 * remaining;
+      }
+      if (!(dt >= sim.dt_min())) {
+        SavedStep now{sim.state(), {}, sim.time(), sim.step_count()};
+        sim.save_last_pass(now.pass);
+        fail_with(std::move(now));
+        throw PhysicsError("step " + std::to_string(sim.step_count()) + ", t = " + format_double(sim.time()) +
+                               ": the time step collapsed to " + format_double(dt),
+                           sim.step_count(), sim.time(), -1);
+      }
+      try {
+        sim.step(dt == remaining ? t_out : sim.time() + dt);
+      } catch (const PhysicsError&) {
+        fail_with(sim.last_good());
+        throw;
+      }
+      if (opts.on_step) opts.on_step(sim.time(), sim.step_count());
     }
-  } catch (const PhysicsError&) {
-    if (opts.on_failure) opts.on_failure(last_good, last_good_pass, last_good_time, last_good_step);
-    throw;
+    if (report.interrupted) break;
+    if (opts.on_output) opts.on_output(sim.state(), sim.time(), sim.step_count());
   }
   const auto stop = std::chrono::steady_clock::now();
   report.steps = sim.step_count() - first_step;

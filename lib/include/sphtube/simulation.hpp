@@ -19,6 +19,15 @@ struct Totals {
 
 Totals totals_of(const ParticleState& state);
 
+// A state with what its next step reads of the force pass before it, its
+// time and step: what a failed run's snapshot holds.
+struct SavedStep {
+  ParticleState state;
+  LastPass pass;
+  double time = 0.0;
+  long step = 0;
+};
+
 class Simulation {
  public:
   virtual ~Simulation() = default;
@@ -30,8 +39,12 @@ class Simulation {
   // A step shorter than this is a collapsed time step.
   virtual double dt_min() const = 0;
   // One kick-drift-kick step to time t_next (exactly). Throws PhysicsError if
-  // the state becomes unphysical; the state is then not to be trusted.
+  // the state becomes unphysical; the state is then not to be trusted, and
+  // last_good() gives the one the step started from.
   virtual void step(double t_next) = 0;
+  // After step() threw: the state that step started from, with its last
+  // pass, time and step count (kept without a copy per step).
+  virtual SavedStep last_good() const = 0;
   virtual const ParticleState& state() const = 0;
   virtual double time() const = 0;
   virtual long step_count() const = 0;

@@ -14,11 +14,13 @@
 namespace sphtube {
 
 struct Leapfrog {
-  // The first kick and the drift of particle i.
-  static void kick_drift(ParticleState& s, const Rates& r, std::size_t i, double dt) noexcept {
-    s.v[i] += 0.5 * dt * r.dv_dt[i];
-    s.u[i] += 0.5 * dt * r.du_dt[i];
-    s.x[i] += dt * s.v[i];
+  // The first kick and the drift of particle i, from the state `from` (and
+  // its rates) into `to`: the scheme keeps the state a step starts from.
+  static void kick_drift(const ParticleState& from, const Rates& r, ParticleState& to, std::size_t i,
+                         double dt) noexcept {
+    to.v[i] = from.v[i] + 0.5 * dt * r.dv_dt[i];
+    to.u[i] = from.u[i] + 0.5 * dt * r.du_dt[i];
+    to.x[i] = from.x[i] + dt * to.v[i];
   }
   // The second kick, with the rates of the new positions.
   static void kick(ParticleState& s, const Rates& r, std::size_t i, double dt) noexcept {

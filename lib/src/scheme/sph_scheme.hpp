@@ -63,6 +63,7 @@ class SphScheme final : public Simulation {
     for (std::size_t i = 1; i < n; ++i)
       if (!(s_.x[i] >= s_.x[i - 1])) throw InputError("snapshot", i + 1, "particles are not sorted by x");
     rates_.resize(n);
+    sorted_rates_.resize(n);
     pass_->init(s_);
     if (switch_)
       switch_->init(s_);
@@ -77,7 +78,11 @@ class SphScheme final : public Simulation {
       compute_forces();
       if (switch_) switch_->start_run(context(), pass_->outputs());
     }
-    threads_.parallel_for(0, s_.size(), [&](std::size_t i) { finish_thermodynamics(i); });
+    thermodynamics_due_ = true;
+    // The second buffer gets its shape once; from here on each step writes
+    // every field of one from the other (step()).
+    previous_ = s_;
+    previous_rates_ = rates_;
   }
 
   void save_last_pass(LastPass& into) const override {
@@ -99,12 +104,42 @@ class SphScheme final : public Simulation {
   void step(double t_next) override {
     const double dt = t_next - time_;
     const auto [first, last] = moving_range();
+    // Double buffering: the state and rates the step starts from become
+    // previous_ (what last_good() gives if the step fails), and the step
+    // writes the new state into the other buffer, so no step copies the
+    // whole state.
+    std::swap(s_, previous_);
+    std::swap(rates_, previous_rates_);
+    previous_time_ = time_;
+    previous_step_ = step_;
+    previous_dt_allowed_ = dt_allowed_;
+    previous_boundary_force_ = boundary_force_;
+    if (switch_) switch_->save(previous_history_);
+    predictor_rates_ = &previous_rates_;
     // The first kick and the drift; in the same pass, the Newton-Raphson
     // solve for h gets its start, h + dt dh/dt, which it then corrects with
-    // a single density sum for most particles.
-    threads_.parallel_for(first, last, [&](std::size_t i) __attribute__((always_inline)) {
-      Leapfrog::kick_drift(s_, rates_, i, dt);
-      if constexpr (Smoothing::kAdaptive) s_.h[i] = Smoothing::predict(s_.h[i], dt, rates_.dh_dt[i]);
+    // a single density sum for most particles. Every field the step reads
+    // before writing it comes from the previous buffer: all of a frozen
+    // particle's, and a moving one's mass and alpha (its rho, Omega, p and
+    // cs are written before they are read).
+    const ParticleState& from = previous_;
+    threads_.parallel_for(0, s_.size(), [&](std::size_t i) __attribute__((always_inline)) {
+      s_.m[i] = from.m[i];
+      if (switch_) s_.alpha[i] = from.alpha[i];
+      if (i >= first && i < last) [[likely]] {
+        Leapfrog::kick_drift(from, previous_rates_, s_, i, dt);
+        if constexpr (Smoothing::kAdaptive)
+          s_.h[i] = Smoothing::predict(from.h[i], dt, previous_rates_.dh_dt[i]);
+        else
+          s_.h[i] = from.h[i];
+        return;
+      }
+      s_.x[i] = from.x[i];
+      s_.v[i] = from.v[i];
+      s_.u[i] = from.u[i];
+      s_.h[i] = from.h[i];
+      s_.rho[i] = from.rho[i];
+      s_.omega[i] = from.omega[i];
     });
     boundary_impulse_ += 0.5 * dt * boundary_force_;
     ++step_;
@@ -116,23 +151,43 @@ class SphScheme final : public Simulation {
       TermContext ctx = context();
       switch_->end_step(dt, ctx, pass_->outputs());
     }
-    // The second kick, p and cs of the final u, and the step's validation
-    // in one pass.
+    // The second kick and the step's validation in one pass. No step reads
+    // p and cs of the final u (the force pass takes them at the predicted
+    // u), so they are computed when the state is asked for.
     const std::size_t bad = threads_.parallel_reduce(
-        0, s_.size(), kNoParticle,
+        first, last, kNoParticle,
         [&](std::size_t i, std::size_t& first_bad) __attribute__((always_inline)) {
-          const bool moving = i >= first && i < last;
-          if (moving) Leapfrog::kick(s_, rates_, i, dt);
-          finish_thermodynamics(i);
-          if (moving && problem(i) != Problem::kNone) first_bad = std::min(first_bad, i);
+          Leapfrog::kick(s_, rates_, i, dt);
+          if (problem(i) != Problem::kNone) first_bad = std::min(first_bad, i);
         },
         [](std::size_t a, std::size_t b) { return std::min(a, b); });
+    thermodynamics_due_ = true;
     boundary_impulse_ += 0.5 * dt * boundary_force_;
     predict_dt_ = 0.0;
     if (bad != kNoParticle) check(bad);
   }
 
-  const ParticleState& state() const override { return s_; }
+  SavedStep last_good() const override {
+    SavedStep good{previous_, {}, previous_time_, previous_step_};
+    finish_thermodynamics(good.state);
+    good.pass.rates = previous_rates_;
+    if constexpr (!Smoothing::kAdaptive) good.pass.rates.dh_dt.clear();
+    good.pass.div_v = previous_history_.div_v;
+    good.pass.dt_allowed = previous_dt_allowed_;
+    good.pass.boundary_force = previous_boundary_force_;
+    return good;
+  }
+
+  // p and cs of the final u, computed on the first call after a step.
+  const ParticleState& state() const override {
+    if (thermodynamics_due_) {
+      // s_ is not const: the object is not, and only p and cs change,
+      // which no step reads.
+      finish_thermodynamics(const_cast<ParticleState&>(s_));
+      thermodynamics_due_ = false;
+    }
+    return s_;
+  }
   double time() const override { return time_; }
   long step_count() const override { return step_; }
   Totals totals() const override { return totals_of(s_); }
@@ -184,10 +239,12 @@ class SphScheme final : public Simulation {
   void collect_reaction();
   void compute_forces();
 
-  // p and cs from the final u of the step.
-  void finish_thermodynamics(std::size_t i) {
-    s_.p[i] = eos_.pressure(s_.rho[i], s_.u[i]);
-    s_.cs[i] = eos_.sound_speed(s_.rho[i], s_.p[i]);
+  // p and cs from the final u of a step.
+  void finish_thermodynamics(ParticleState& s) const {
+    threads_.parallel_for(0, s.size(), [&](std::size_t i) __attribute__((always_inline)) {
+      s.p[i] = eos_.pressure(s.rho[i], s.u[i]);
+      s.cs[i] = eos_.sound_speed(s.rho[i], s.p[i]);
+    });
   }
 
   // The checks of every step (none in the pair loop): problem() in the
@@ -226,6 +283,20 @@ class SphScheme final : public Simulation {
   ParticleState s_;
   LastPass restored_;  // a restart's, until prepare() takes it
   Rates rates_;
+  // The other buffer of the state and rates: the step before's, kept for
+  // last_good() (step()); with that step's time, step count, pass scalars
+  // and switch history.
+  ParticleState previous_;
+  Rates previous_rates_;
+  double previous_time_ = 0.0;
+  long previous_step_ = 0;
+  double previous_dt_allowed_ = 0.0, previous_boundary_force_ = 0.0;
+  LastPass previous_history_;  // div_v of a switch that keeps it
+  // The rates the predictor of fill_fluid() reads: the step's first, or
+  // their sorted copy when particles changed order.
+  const Rates* predictor_rates_ = &rates_;
+  Rates sorted_rates_;
+  mutable bool thermodynamics_due_ = true;
   Fluid fluid_;
   double time_;
   long step_;

@@ -43,9 +43,21 @@ void SphScheme<Kernel, Smoothing>::permute(const std::vector<std::size_t>& order
     for (std::size_t i = 0; i < n; ++i) sorted_field[i] = field[order[i]];
     field.swap(sorted_field);
   };
-  for (auto* field : {&s_.x, &s_.v, &s_.m, &s_.h, &s_.rho, &s_.u, &s_.p, &s_.cs, &s_.omega, &s_.alpha,
-                      &rates_.dv_dt, &rates_.du_dt, &rates_.dh_dt})
+  for (auto* field : {&s_.x, &s_.v, &s_.m, &s_.h, &s_.rho, &s_.u, &s_.p, &s_.cs, &s_.omega, &s_.alpha})
     sort_field(*field);
+  // The predictor's rates in the new order, leaving the previous buffer's
+  // as they were for last_good(); the pass rewrites rates_ whole.
+  const Rates& unsorted = *predictor_rates_;
+  auto sort_into = [&](const std::vector<double>& field, std::vector<double>& sorted_field) {
+    sorted_field.resize(field.size());
+    for (std::size_t i = 0; i < field.size(); ++i) sorted_field[i] = field[order[i]];
+  };
+  if (&unsorted != &sorted_rates_) {
+    sort_into(unsorted.dv_dt, sorted_rates_.dv_dt);
+    sort_into(unsorted.du_dt, sorted_rates_.du_dt);
+    sort_into(unsorted.dh_dt, sorted_rates_.dh_dt);
+    predictor_rates_ = &sorted_rates_;
+  }
   pass_->for_each_array(sort_field);
   if (switch_) switch_->for_each_array(sort_field);
 }
@@ -116,9 +128,10 @@ template <class Kernel, class Smoothing>
 void SphScheme<Kernel, Smoothing>::fill_fluid() {
   const auto [first, last] = moving_range();
   Fluid& f = fluid_;
+  const Rates& rates = *predictor_rates_;  // the step's first rates
   auto predicted_u = [&](std::size_t i) {
     const bool moving = i >= first && i < last;
-    return moving ? Leapfrog::predicted(s_.u[i], rates_.du_dt[i], predict_dt_) : s_.u[i];
+    return moving ? Leapfrog::predicted(s_.u[i], rates.du_dt[i], predict_dt_) : s_.u[i];
   };
   auto copy_smoothing = [&](std::size_t k, std::size_t i) {
     f.h[k] = s_.h[i];
@@ -140,7 +153,7 @@ void SphScheme<Kernel, Smoothing>::fill_fluid() {
         f.u[k] = u;
         f.p[k] = eos_.pressure(s_.rho[i], u);
         f.cs[k] = eos_.sound_speed(s_.rho[i], f.p[k]);
-        f.v[k] = moving ? Leapfrog::predicted(s_.v[i], rates_.dv_dt[i], predict_dt_) : s_.v[i];
+        f.v[k] = moving ? Leapfrog::predicted(s_.v[i], rates.dv_dt[i], predict_dt_) : s_.v[i];
         copy_smoothing(k, i);
       },
       [](std::size_t a, std::size_t b) { return std::min(a, b); });

@@ -1,0 +1,116 @@
+// The driver and a failed step: the snapshot a failed run keeps is the state
+// the failed step started from, to the last bit, with the last pass that
+// step read; the scheme keeps it by double buffering (sph_scheme.hpp), so
+// this is what shows that no field of the kept buffer is overwritten.
+#include <catch2/catch.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sphtube/error.hpp"
+#include "sphtube/init.hpp"
+#include "sphtube/scene.hpp"
+#include "sphtube/simulation.hpp"
+
+using namespace sphtube;
+
+namespace {
+
+struct Kept {
+  ParticleState state;
+  LastPass pass;
+  double time = 0.0;
+  long step = 0;
+};
+
+void check_same(const ParticleState& a, const ParticleState& b) {
+  CHECK(a.x == b.x);
+  CHECK(a.v == b.v);
+  CHECK(a.m == b.m);
+  CHECK(a.h == b.h);
+  CHECK(a.rho == b.rho);
+  CHECK(a.u == b.u);
+  CHECK(a.p == b.p);
+  CHECK(a.cs == b.cs);
+  CHECK(a.omega == b.omega);
+  CHECK(a.alpha == b.alpha);
+}
+
+void check_same(const LastPass& a, const LastPass& b) {
+  CHECK(a.rates.dv_dt == b.rates.dv_dt);
+  CHECK(a.rates.du_dt == b.rates.du_dt);
+  CHECK(a.rates.dh_dt == b.rates.dh_dt);
+  CHECK(a.div_v == b.div_v);
+  CHECK(a.dt_allowed == b.dt_allowed);
+  CHECK(a.boundary_force == b.boundary_force);
+}
+
+// Runs the scene, keeping a copy of every completed step; returns the last
+// one and what on_failure got, and the error's message.
+struct Failure {
+  Kept last_completed, handed_on;
+  std::string message;
+  long steps = 0;
+};
+
+Failure fail(const Scene& scene) {
+  const Snapshot initial = make_initial_snapshot(scene);
+  auto sim = make_simulation(scene, initial.particles, 0.0, 0);
+  Failure out;
+  RunOptions opts;
+  opts.t_end = scene.params().t_end;
+  opts.on_step = [&](double t, long step) {
+    out.last_completed.state = sim->state();
+    sim->save_last_pass(out.last_completed.pass);
+    out.last_completed.time = t;
+    out.last_completed.step = step;
+    ++out.steps;
+  };
+  opts.on_failure = [&](const ParticleState& s, const LastPass& last, double t, long step) {
+    out.handed_on = Kept{s, last, t, step};
+  };
+  try {
+    run(*sim, opts);
+  } catch (const PhysicsError& e) {
+    out.message = e.what();
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a failed step hands on the state it started from bit for bit", "[regression]") {
+  // Ten times the stable Courant factor blows each of these up within a few
+  // steps (measured: steps 4 to 9); the switch keeps div v of the step
+  // before, frozen ends keep particles that the step copies, fixed h the
+  // h that it copies.
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, {"viscosity.switch=cullen-dehnen"}, {"viscosity.switch=morris-monaghan"},
+        {"domain.left=frozen", "domain.right=frozen"}, {"domain.left=periodic", "domain.right=periodic"},
+        {"sph.h=fixed", "sph.eta=4"}}) {
+    std::vector<std::string> keys = {"particles.n=200", "time.courant=3", "time.force=0"};
+    keys.insert(keys.end(), extra.begin(), extra.end());
+    const Scene scene = Scene::load("sod", keys);
+    const Failure f = fail(scene);
+    INFO(scene.params().t_end << " " << (extra.empty() ? "" : extra.front()) << ": " << f.message);
+    REQUIRE(!f.message.empty());
+    REQUIRE(f.steps >= 2);
+    CHECK(f.handed_on.time == f.last_completed.time);
+    CHECK(f.handed_on.step == f.last_completed.step);
+    check_same(f.handed_on.state, f.last_completed.state);
+    check_same(f.handed_on.pass, f.last_completed.pass);
+
+    // Restarted from what was handed on, the run takes the same step and
+    // fails the same way.
+    auto again = make_simulation(scene, f.handed_on.state, f.handed_on.time, f.handed_on.step, 1, f.handed_on.pass);
+    RunOptions opts;
+    opts.t_end = scene.params().t_end;
+    std::string message;
+    try {
+      run(*again, opts);
+    } catch (const PhysicsError& e) {
+      message = e.what();
+    }
+    CHECK(message == f.message);
+  }
+}
