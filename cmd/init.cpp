@@ -76,6 +76,8 @@ int cmd_init(const Context& ctx, const Args& args) {
   // Uncommitted, the writer removes its temporary file.
   if (SignalGuard::signal()) return exit_status_after(ctx, SignalGuard::signal());
   writer->commit();
+  // After the snapshot is written: a command that fails says only why.
+  for (const std::string& warning : placement_warnings(scene.params())) ctx.log->warn("{}", warning);
   ctx.log->debug("{} particles for scene '{}'", snapshot.particles.size(), scene.params().name);
   return 0;
 }

@@ -7,6 +7,7 @@
 #include "sphtube/eos.hpp"
 #include "sphtube/error.hpp"
 #include "sphtube/kernel.hpp"
+#include "sphtube/numbers.hpp"
 #include "sphtube/simulation.hpp"
 #include "sphtube/version.hpp"
 
@@ -193,7 +194,57 @@ void place_region(ParticleState& s, std::size_t k_out, const SceneParams& scene,
   }
 }
 
+// The regions of a scene with jumps, each with its weight (mass or length)
+// and its particle count.
+struct Split {
+  std::vector<Region> regions;
+  std::vector<double> weight;
+  std::vector<long> count;
+};
+
+Split split(const SceneParams& scene, const Profile& profile) {
+  Split out{regions_of(scene), {}, {}};
+  // Each region's share: by mass for equal mass, by length for equal
+  // spacing (vacuum has neither).
+  const bool equal_mass = scene.placement == Placement::kEqualMass;
+  out.weight.resize(out.regions.size());
+  for (std::size_t r = 0; r < out.regions.size(); ++r) {
+    const Region& region = out.regions[r];
+    out.weight[r] = is_vacuum(region.state) ? 0.0
+                    : equal_mass           ? profile.cumulative_mass(region, region.b)
+                                           : region.b - region.a;
+  }
+  out.count = particle_counts(out.weight, scene.n);
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::string> placement_warnings(const SceneParams& scene) {
+  std::vector<std::string> warnings;
+  if (scene.jump_width > 0.0) return warnings;
+  const Profile profile{scene.perturb};
+  const Split parts = split(scene, profile);
+  // One kernel support across: 2 kSupport h, with h = eta spacings.
+  const double support = 2.0 * kernel_support(scene.kernel) * scene.eta;
+  const auto needed = static_cast<long>(std::ceil(support));
+  static constexpr const char* kSide[] = {"left", "right", "third"};
+  for (std::size_t r = 0; r < parts.regions.size(); ++r) {
+    const long count = parts.count[r];
+    if (parts.weight[r] == 0.0 || count >= needed) continue;
+    const Region& region = parts.regions[r];
+    const std::string side = parts.regions.size() == 1 ? "the" : std::string("the ") + kSide[r];
+    const std::string advice = scene.placement == Placement::kEqualMass
+                                   ? "particles.placement = equal-spacing gives each state its share of the length"
+                                   : "more particles";
+    warnings.push_back(side + " state (rho " + format_double(region.state.rho) + ") gets " + std::to_string(count) +
+                       (count == 1 ? " particle" : " particles") + ", fewer than the " + std::to_string(needed) +
+                       " one kernel support spans (2 x " + format_double(kernel_support(scene.kernel)) +
+                       " h, h = " + format_double(scene.eta) + " spacings), so its density is never resolved: " +
+                       advice);
+  }
+  return warnings;
+}
 
 ParticleState place_particles(const SceneParams& scene) {
   // rho_sum = C m / dx on a uniform lattice (kernel.hpp): m = rho dx / C
@@ -201,19 +252,8 @@ ParticleState place_particles(const SceneParams& scene) {
   const double factor =
       lattice_density_factor(scene.kernel, scene.eta, scene.smoothing == SmoothingRule::kAdaptive);
   if (scene.jump_width > 0.0) return place_smoothed(scene, factor);
-  const std::vector<Region> regions = regions_of(scene);
   const Profile profile{scene.perturb};
-  // Each region's share: by mass for equal mass, by length for equal
-  // spacing (vacuum has neither).
-  const bool equal_mass = scene.placement == Placement::kEqualMass;
-  std::vector<double> weight(regions.size());
-  for (std::size_t r = 0; r < regions.size(); ++r) {
-    const Region& region = regions[r];
-    weight[r] = is_vacuum(region.state) ? 0.0
-                : equal_mass           ? profile.cumulative_mass(region, region.b)
-                                       : region.b - region.a;
-  }
-  const std::vector<long> count = particle_counts(weight, scene.n);
+  const auto [regions, weight, count] = split(scene, profile);
   ParticleState s;
   s.resize(static_cast<std::size_t>(scene.n));
   std::size_t k_out = 0;

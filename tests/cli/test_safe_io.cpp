@@ -83,8 +83,10 @@ TEST_CASE("output onto a character device (-o NODE) writes to it and leaves the 
     WARN("skipped: making a device node needs root and a file system that allows them");
     return;
   }
-  for (const std::string command : {"init -n 20 -o null", "init -n 20 | SPHTUBE -q run --t-end 0.01 -o null",
-                                    "init -n 20 | SPHTUBE convert -o null"}) {
+  // n = 50: fewer leave Sod's light side with less than a kernel support,
+  // and init warns of it (init.hpp, placement_warnings).
+  for (const std::string command : {"init -n 50 -o null", "init -n 50 | SPHTUBE -q run --t-end 0.01 -o null",
+                                    "init -n 50 | SPHTUBE convert -o null"}) {
     INFO(command);
     const auto r = s.sh("SPHTUBE " + command);
     CHECK(r.status == 0);

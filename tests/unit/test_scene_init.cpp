@@ -330,3 +330,41 @@ TEST_CASE("a smoothed jump follows its profile and keeps the intended density aw
   CHECK_THROWS_AS(Scene::load("vacuum", {"particles.jump_width=1"}), ConfigError);
   CHECK_THROWS_AS(Scene::load("sod", {"particles.jump_width=-1"}), ConfigError);
 }
+
+TEST_CASE("init warns of a state with fewer particles than one kernel support", "[unit][init]") {
+  // A contact of density ratio 1e3 at n = 450: equal masses give the light
+  // side one particle (its share of the mass, 450 / 1001); equal spacing 225.
+  const Scene contact = Scene::load("stationary-contact", {"right.rho=0.001", "particles.n=450"});
+  const auto warnings = placement_warnings(contact.params());
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].find("the right state (rho 0.001) gets 1 particle,") == 0);
+  CHECK(warnings[0].find("fewer than the 5 ") != std::string::npos);  // 2 x 2 h x 1.2 = 4.8 spacings
+  CHECK(warnings[0].find("particles.placement = equal-spacing") != std::string::npos);
+  const auto spaced = Scene::load("stationary-contact", {"right.rho=0.001", "particles.n=450",
+                                                         "particles.placement=equal-spacing"});
+  CHECK(placement_warnings(spaced.params()).empty());
+  CHECK(place_particles(spaced.params()).size() == 450);
+  // The threshold is one support: Sod's right state (1/9 of the mass) gets
+  // 5 of 45 particles and 4 of 36.
+  CHECK(placement_warnings(Scene::load("sod", {"particles.n=45"}).params()).empty());
+  const auto few = placement_warnings(Scene::load("sod", {"particles.n=36"}).params());
+  REQUIRE(few.size() == 1);
+  CHECK(few[0].find("the right state (rho 0.125) gets 4 particles,") == 0);
+  // Vacuum holds no particles by design and is no warning; every built-in
+  // scene at its own n resolves every state but LeBlanc's, whose light side
+  // (rho 1e-3 of 1, a third of the length) gets 2 of 1200 equal masses.
+  // Equal spacing resolves it (measured at n = 1200: L1(rho) 7.84e-4 over
+  // a window that then reaches the shock, against 6.46e-4 over one that
+  // stops short of it, and 5.5 times the steps); issue 9's choice of each
+  // scene's scheme is to settle it.
+  for (const auto& builtin : builtin_scenes()) {
+    INFO(builtin.name);
+    const auto scene_warnings = placement_warnings(Scene::load(builtin.name).params());
+    if (std::string(builtin.name) == "leblanc") {
+      REQUIRE(scene_warnings.size() == 1);
+      CHECK(scene_warnings[0].find("the right state (rho 0.001) gets 2 particles,") == 0);
+    } else {
+      CHECK(scene_warnings.empty());
+    }
+  }
+}
