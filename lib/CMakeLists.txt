@@ -93,6 +93,7 @@ add_library(sphtube_core STATIC
   src/simulation.cpp
   src/driver.cpp
   src/compare.cpp
+  src/contact_metrics.cpp
   src/sweep.cpp
   src/plot.cpp
 )

@@ -44,4 +44,18 @@ quote() {
 l1_rho=$("$sphtube" init | "$sphtube" -q run | "$sphtube" compare --format csv | awk -F, '$1 == "rho" {print $2}')
 quote sphtube-compare.1 "the default Sod run gives L1(rho) = " "$(troff_number "$l1_rho")"
 
+# sphtube-compare(1), DESCRIPTION and CONTACT METRICS: the spatial and
+# particle means at n = 800, the contact metrics of the default run
+# (the columns of 'compare --format csv': 2 L1, 5 L1_spatial, 6 contact,
+# 8 head).
+at800=$("$sphtube" init -n 800 | "$sphtube" -q run | "$sphtube" compare --format csv)
+cell() { awk -F, -v row="$2" -v col="$3" '$1 == row {v = $col; sub(/^-/, "", v); print v}' <<< "$1"; }
+quote sphtube-compare.1 "gives a spatial mean of rho's error of " "$(troff_number "$(cell "$at800" rho 5)")"
+quote sphtube-compare.1 "and a particle mean of " "$(troff_number "$(cell "$at800" rho 2)")"
+at450=$("$sphtube" init | "$sphtube" -q run | "$sphtube" compare --format csv)
+quote sphtube-compare.1 "a pressure blip of " "$(troff_number "$(cell "$at450" p 6)")"
+quote sphtube-compare.1 "a u spike of " "$(troff_number "$(cell "$at450" u 6)")"
+quote sphtube-compare.1 "an overshoot ahead of the head of " "$(troff_number "$(cell "$at450" rho 8)")"
+quote sphtube-compare.1 "and a v dip of \\-" "$(troff_number "$(cell "$at450" v 8)")"
+
 [ "$failures" -eq 0 ]

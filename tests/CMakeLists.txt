@@ -12,6 +12,7 @@ add_executable(sphtube_tests
   unit/test_plugin_host.cpp
   unit/test_text.cpp
   unit/test_terms.cpp
+  unit/test_contact_metrics.cpp
   regression/test_conservation.cpp
   regression/test_sod.cpp
   regression/test_scenes.cpp

@@ -25,6 +25,8 @@ Comparison accumulate(const Snapshot& snapshot, std::pair<double, double> window
   c.window_min = window.first;
   c.window_max = window.second;
   c.norms = {{"rho"}, {"v"}, {"p"}, {"u"}};
+  const std::vector<double> widths = cell_widths(s.x, window);
+  double width_sum = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.x[i] < window.first || s.x[i] > window.second) continue;
     const SolutionValues ref = reference(s.x[i]);
@@ -34,7 +36,9 @@ Comparison accumulate(const Snapshot& snapshot, std::pair<double, double> window
       c.norms[f].l1 += e;
       c.norms[f].l2 += e * e;
       c.norms[f].linf = std::max(c.norms[f].linf, e);
+      c.norms[f].l1_spatial += widths[i] * e;
     }
+    width_sum += widths[i];
     ++c.n_window;
   }
   if (c.n_window == 0)
@@ -43,6 +47,9 @@ Comparison accumulate(const Snapshot& snapshot, std::pair<double, double> window
   for (auto& norm : c.norms) {
     norm.l1 /= static_cast<double>(c.n_window);
     norm.l2 = std::sqrt(norm.l2 / static_cast<double>(c.n_window));
+    // sum w_i |e_i| / sum w_i; cells of no width (particles on top of each
+    // other at a window edge) leave only the particle mean.
+    norm.l1_spatial = width_sum > 0.0 ? norm.l1_spatial / width_sum : norm.l1;
   }
   return c;
 }
@@ -193,13 +200,16 @@ Comparison compare_to_exact(const Snapshot& snapshot, std::pair<double, double> 
   const SceneSolution solution = scene_solution(snapshot);
   Comparison result = accumulate(snapshot, window, solution.at);
   result.against = solution.against;
+  result.contact = contact_metrics(snapshot, window);
   return result;
 }
 
 Comparison compare_to_snapshot(const Snapshot& snapshot, const Snapshot& reference,
                                std::pair<double, double> window) {
   if (reference.particles.size() < 2) throw ConfigError("the reference snapshot has fewer than two particles");
-  return accumulate(snapshot, window, [&](double x) { return values_at(reference.particles, x); });
+  Comparison result = accumulate(snapshot, window, [&](double x) { return values_at(reference.particles, x); });
+  result.contact = no_contact_metrics("measured against a snapshot");
+  return result;
 }
 
 }  // namespace sphtube

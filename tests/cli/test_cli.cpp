@@ -1,5 +1,6 @@
 // The real binary through real pipes: pipelines, usage and bad input.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <regex>
 #include <cmath>
 #include <sstream>
@@ -32,7 +33,8 @@ TEST_CASE("init | run | compare works with no arguments", "[cli]") {
   Scratch s;
   const auto r = s.sh("SPHTUBE init --scene sod | SPHTUBE run | SPHTUBE compare --format csv");
   REQUIRE(r.status == 0);
-  CHECK(r.out.rfind("field,L1,L2,Linf\n", 0) == 0);
+  // The columns of old first, where readers by position find them.
+  CHECK(r.out.rfind("field,L1,L2,Linf,L1_spatial,contact,plateau,head,collision,wall\n", 0) == 0);
   // Same number as the library regression test (2.942e-3 at n = 450).
   CHECK(csv_l1(r.out, "rho") == Approx(2.942e-3).epsilon(0.01));
   CHECK(r.err.find("energy drift") != std::string::npos);  // the run's log line
@@ -267,6 +269,63 @@ TEST_CASE("the snapshot reader rejects bad input with file, line and column", "[
   }
   // No temporary file is left behind either.
   CHECK(s.sh("ls | grep -c tmp").out == "0\n");
+}
+
+namespace {
+
+// The cell of compare --format csv in the row of field and the column named column.
+std::string csv_cell(const std::string& csv, const std::string& field, const std::string& column) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const auto names = sphtube::split(line, ',');
+  const auto at = std::find(names.begin(), names.end(), column);
+  if (at == names.end()) return "no column";
+  while (std::getline(in, line))
+    if (const auto fields = sphtube::split(line, ','); fields.size() == names.size() && fields[0] == field)
+      return std::string(fields[static_cast<std::size_t>(at - names.begin())]);
+  return "no row";
+}
+
+double csv_number(const std::string& csv, const std::string& field, const std::string& column) {
+  return sphtube::parse_double(csv_cell(csv, field, column)).value_or(NAN);
+}
+
+}  // namespace
+
+TEST_CASE("compare reports both means and the contact metrics in the table and in CSV", "[cli][contact]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE init -n 450 | SPHTUBE -q run -o sod.csv").status == 0);
+  const auto csv = s.sh("SPHTUBE compare sod.csv --format csv");
+  REQUIRE(csv.status == 0);
+  // The default Sod run (docs/ACCURACY.md's scene row; the blip, spike and
+  // overshoot as measured on this scheme: 0.1013, 0.0706, 0.0209).
+  CHECK(csv_number(csv.out, "rho", "L1") == Approx(2.942e-3).epsilon(0.01));
+  CHECK(csv_number(csv.out, "rho", "L1_spatial") == Approx(3.695e-3).epsilon(0.01));
+  CHECK(csv_number(csv.out, "p", "contact") == Approx(0.1013).epsilon(0.02));
+  CHECK(csv_number(csv.out, "u", "contact") == Approx(0.0706).epsilon(0.02));
+  CHECK(csv_number(csv.out, "rho", "head") == Approx(0.0209).epsilon(0.02));
+  CHECK(csv_number(csv.out, "v", "head") < 0.0);  // Sod's v dip
+  CHECK(csv_number(csv.out, "v", "plateau") > 0.0);
+  // n/a is an empty cell: no collision in Sod, no contact metric of rho.
+  CHECK(csv_cell(csv.out, "rho", "collision").empty());
+  CHECK(csv_cell(csv.out, "rho", "wall").empty());
+  CHECK(csv_cell(csv.out, "rho", "contact").empty());
+  const auto table = s.sh("SPHTUBE compare sod.csv");
+  REQUIRE(table.status == 0);
+  CHECK(contains(table.out, "L1 spatial\n"));
+  CHECK(contains(table.out, "L1 is the mean over the particles in the window; L1 spatial the mean over x"));
+  CHECK(std::regex_search(table.out, std::regex("pressure blip at the contact x = 0\\.685[0-9]* +max \\|p - p\\*\\| / p\\* +\\+1\\.01")));
+  CHECK(contains(table.out, "rho error where streams collide                n/a: no collision: the left wave is not a shock\n"));
+  // Against a snapshot the metrics are n/a, and the table says why.
+  const auto against = s.sh("SPHTUBE compare sod.csv --against sod.csv");
+  CHECK(contains(against.out, "contact metrics: n/a (measured against a snapshot)\n"));
+  CHECK(csv_cell(s.sh("SPHTUBE compare sod.csv --against sod.csv --format csv").out, "p", "contact").empty());
+  // Noh: two streams collide at x0; the density there is below rho*.
+  const auto noh = s.sh("SPHTUBE init --scene noh -n 200 | SPHTUBE -q run | SPHTUBE compare --format csv");
+  REQUIRE(noh.status == 0);
+  CHECK(csv_number(noh.out, "rho", "collision") < 0.0);
+  CHECK(csv_cell(noh.out, "v", "plateau").empty());  // v* = 0
 }
 
 TEST_CASE("sweep writes a work-precision table with observed orders", "[cli]") {

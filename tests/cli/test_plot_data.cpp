@@ -333,10 +333,10 @@ std::vector<std::pair<double, double>> l1_linf(const std::string& csv) {
   std::vector<std::pair<double, double>> out;
   std::istringstream in(csv);
   std::string line;
-  std::getline(in, line);  // field,L1,L2,Linf
+  std::getline(in, line);  // field,L1,L2,Linf,L1_spatial and the contact metrics
   while (std::getline(in, line)) {
     const auto fields = sphtube::split(line, ',');
-    if (fields.size() == 4)
+    if (fields.size() >= 4)
       out.emplace_back(sphtube::parse_double(fields[1]).value_or(NAN), sphtube::parse_double(fields[3]).value_or(NAN));
   }
   return out;

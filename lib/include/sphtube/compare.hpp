@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "sphtube/contact_metrics.hpp"
 #include "sphtube/snapshot.hpp"
 
 namespace sphtube {
@@ -17,6 +18,10 @@ struct FieldNorms {
   double l1 = 0.0;    // (1/N_w) sum |f_i - f_ref(x_i)|
   double l2 = 0.0;    // sqrt((1/N_w) sum (f_i - f_ref(x_i))^2)
   double linf = 0.0;  // max |f_i - f_ref(x_i)|
+  // The spatial mean, as a grid code measures L1 (each cell by its width):
+  // sum w_i |f_i - f_ref(x_i)| / sum w_i, w_i the particle's cell
+  // (cell_widths, contact_metrics.hpp); l1 above is the particle mean.
+  double l1_spatial = 0.0;
 };
 
 struct Comparison {
@@ -26,6 +31,9 @@ struct Comparison {
   // What the norms are against, for reports: "the exact Riemann solution",
   // "the linear sound wave", "the reference solution of NAME".
   std::string against;
+  // Against the exact Riemann solution: the contact metrics; otherwise
+  // each is n/a and contact.why_not says why.
+  ContactMetrics contact = no_contact_metrics("not measured");
 };
 
 // The scene's compare.window, or else the domain less the frozen particles,
