@@ -314,7 +314,9 @@ int cmd_sweep(const Context& ctx, const Args& args) {
                "       sphtube sweep --collect DIR",
                "Runs init | run | compare for every resolution and variant, in one process, and writes a CSV\n"
                "table to stdout: variant,n,steps,wall_seconds,ns_per_particle_step, the L1, L2 and Linf of\n"
-               "rho, v, p and u against the exact solution (compare's default window), and order_rho ...\n"
+               "rho, v, p and u against the exact solution (compare's default window), L1_spatial_rho ...\n"
+               "L1_spatial_u (compare's mean over x), the contact metrics contact_p, contact_u, plateau_v,\n"
+               "head_rho, head_v, collision_rho and wall_rho (compare's, empty where n/a), order_rho ...\n"
                "order_u, the observed L1 order between successive resolutions of a variant,\n"
                "log(L1(n_prev) / L1(n)) / log(n / n_prev), and status: ok, or 'failed: ...' for a run that\n"
                "became unphysical (its norms empty). 'sphtube plot-data --gnuplot' draws it as the\n"

@@ -35,6 +35,22 @@ constexpr const char* kFieldNames[] = {"rho", "v", "p", "u"};
 constexpr std::size_t kFields = std::size(kFieldNames);
 constexpr std::size_t kNorms = std::size(kNormNames);
 
+// The contact metrics (contact_metrics.hpp), each a column named as
+// compare's CSV names it and the field of its row there: contact_p is the
+// contact column of the p row.
+struct MetricColumn {
+  const char* name;
+  Metric ContactMetrics::*metric;
+};
+constexpr MetricColumn kMetricColumns[] = {
+    {"contact_p", &ContactMetrics::pressure_blip}, {"contact_u", &ContactMetrics::u_spike},
+    {"plateau_v", &ContactMetrics::v_oscillation}, {"head_rho", &ContactMetrics::head_rho},
+    {"head_v", &ContactMetrics::head_v},           {"collision_rho", &ContactMetrics::collision_rho},
+    {"wall_rho", &ContactMetrics::wall_rho}};
+constexpr std::size_t kMetrics = std::size(kMetricColumns);
+// L1_spatial of each field, then the contact metrics.
+constexpr std::size_t kExtras = kFields + kMetrics;
+
 constexpr std::string_view kResultMagic = "# sphtube-sweep-run 1";
 constexpr std::string_view kResultRunPrefix = "# run ";
 
@@ -116,8 +132,21 @@ long plan_number(std::string_view key, std::string_view text, long least, long m
   return static_cast<long>(*value);
 }
 
-// steps,wall_seconds,ns_per_particle_step and the twelve norms (empty for a
-// run without them): the measured part of a table row and a result row.
+// L1_spatial of each field and the contact metrics (empty where n/a or
+// for a run without norms): the columns after the norms, added after the
+// older columns so that a reader by position finds those where it did.
+void append_extras(std::string& out, const SweepRow& row) {
+  const auto& norms = row.comparison.norms;
+  for (std::size_t f = 0; f < kFields; ++f) out += "," + (f < norms.size() ? format_double(norms[f].l1_spatial) : "");
+  for (const auto& column : kMetricColumns) {
+    const Metric& metric = row.comparison.contact.*column.metric;
+    out += "," + (!norms.empty() && metric.value ? format_double(*metric.value) : std::string());
+  }
+}
+
+// steps,wall_seconds,ns_per_particle_step, the twelve norms, the spatial
+// means and the contact metrics (empty for a run without them): the
+// measured part of a table row and a result row.
 void append_measurements(std::string& out, const SweepRow& row) {
   out += std::to_string(row.steps) + "," + format_double(row.wall_seconds) + "," +
          format_double(row.ns_per_particle_step);
@@ -129,12 +158,20 @@ void append_measurements(std::string& out, const SweepRow& row) {
         out += format_double(norm == 0 ? n.l1 : norm == 1 ? n.l2 : n.linf);
       }
     }
+  append_extras(out, row);
 }
 
 std::string norm_columns() {
   std::string out;
   for (const char* norm : kNormNames)
     for (const char* field : kFieldNames) out += std::string(",") + norm + "_" + field;
+  return out;
+}
+
+std::string extra_columns() {
+  std::string out;
+  for (const char* field : kFieldNames) out += std::string(",L1_spatial_") + field;
+  for (const auto& column : kMetricColumns) out += std::string(",") + column.name;
   return out;
 }
 
@@ -145,7 +182,8 @@ std::string status_field(std::string status) {
 }
 
 const std::string& result_header() {
-  static const std::string header = "id,variant,n,steps,wall_seconds,ns_per_particle_step" + norm_columns() + ",status";
+  static const std::string header =
+      "id,variant,n,steps,wall_seconds,ns_per_particle_step" + norm_columns() + extra_columns() + ",status";
   return header;
 }
 
@@ -161,15 +199,17 @@ bool same_result(const SweepRow& a, const SweepRow& b) {
     return false;
   for (std::size_t f = 0; f < a.comparison.norms.size(); ++f) {
     const auto &x = a.comparison.norms[f], &y = b.comparison.norms[f];
-    if (x.l1 != y.l1 || x.l2 != y.l2 || x.linf != y.linf) return false;
+    if (x.l1 != y.l1 || x.l2 != y.l2 || x.linf != y.linf || x.l1_spatial != y.l1_spatial) return false;
   }
+  for (const auto& column : kMetricColumns)
+    if ((a.comparison.contact.*column.metric).value != (b.comparison.contact.*column.metric).value) return false;
   return true;
 }
 
 // The row of one result line (after its header), checked against its run.
 SweepRow parse_result_row(std::string_view line, const SweepRun& run, const std::string& where) {
   const auto fields = split(line, ',');
-  constexpr std::size_t kColumns = 6 + kNorms * kFields + 1;  // id ... ns, the norms, status
+  constexpr std::size_t kColumns = 6 + kNorms * kFields + kExtras + 1;  // id ... ns, the norms, the extras, status
   if (fields.size() != kColumns)
     throw InputError(where + ": expected " + std::to_string(kColumns) + " fields, found " +
                      std::to_string(fields.size()));
@@ -191,21 +231,31 @@ SweepRow parse_result_row(std::string_view line, const SweepRun& run, const std:
   row.wall_seconds = *wall;
   row.ns_per_particle_step = *ns;
   row.status = std::string(fields.back());
+  // The norms and the spatial means: all given, or (a failed run) none;
+  // a contact metric may be empty (n/a).
+  constexpr std::size_t kFirstNorm = 6, kFirstMetric = kFirstNorm + kNorms * kFields + kFields;
   std::size_t given = 0;
-  for (std::size_t k = 6; k + 1 < fields.size(); ++k) given += fields[k].empty() ? 0 : 1;
+  for (std::size_t k = kFirstNorm; k < kFirstMetric; ++k) given += fields[k].empty() ? 0 : 1;
   if (given == 0 && row.status != "ok") return row;
-  if (given != kNorms * kFields) throw InputError(where + ": a norm is empty in a row of status '" + row.status + "'");
+  if (given != kFirstMetric - kFirstNorm)
+    throw InputError(where + ": a norm is empty in a row of status '" + row.status + "'");
+  const auto number = [&](std::string_view text) {
+    const auto value = parse_double(text);
+    if (!value) throw InputError(where + ": '" + std::string(text) + "' is not a number");
+    return *value;
+  };
   row.comparison.norms.resize(kFields);
   for (std::size_t f = 0; f < kFields; ++f) {
     auto& norms = row.comparison.norms[f];
     norms.field = kFieldNames[f];
-    double* const slots[] = {&norms.l1, &norms.l2, &norms.linf};
-    for (std::size_t k = 0; k < kNorms; ++k) {
-      const auto value = parse_double(fields[6 + k * kFields + f]);
-      if (!value) throw InputError(where + ": '" + std::string(fields[6 + k * kFields + f]) + "' is not a number");
-      *slots[k] = *value;
-    }
+    double* const slots[] = {&norms.l1, &norms.l2, &norms.linf, &norms.l1_spatial};
+    for (std::size_t k = 0; k <= kNorms; ++k) *slots[k] = number(fields[kFirstNorm + k * kFields + f]);
   }
+  row.comparison.contact = no_contact_metrics("n/a in the run's result");
+  row.comparison.contact.why_not.clear();
+  for (std::size_t k = 0; k < kMetrics; ++k)
+    if (!fields[kFirstMetric + k].empty())
+      (row.comparison.contact.*kMetricColumns[k].metric).value = number(fields[kFirstMetric + k]);
   return row;
 }
 
@@ -477,7 +527,7 @@ void add_observed_orders(std::vector<SweepRow>& rows) {
 }
 
 std::string format_sweep_table(const std::vector<SweepRow>& rows) {
-  std::string out = "variant,n,steps,wall_seconds,ns_per_particle_step" + norm_columns();
+  std::string out = "variant,n,steps,wall_seconds,ns_per_particle_step" + norm_columns() + extra_columns();
   for (const char* field : kFieldNames) out += std::string(",order_") + field;
   out += ",status\n";
   for (const auto& row : rows) {

@@ -358,7 +358,8 @@ TEST_CASE("sweep writes a work-precision table with observed orders", "[cli]") {
   r = s.sh("SPHTUBE -q sweep --n 200 --variant fine --variant wild:time.courant=3,time.force=0");
   REQUIRE(r.status == 0);
   CHECK(r.out.find("\nfine,200,") != std::string::npos);
-  CHECK(std::regex_search(r.out, std::regex("\nwild,200,0,0,0,,,,,,,,,,,,,,,,,failed: step [0-9]+; t = ")));
+  // 27 empty cells: 12 norms, 4 spatial means, 7 contact metrics, 4 orders.
+  CHECK(std::regex_search(r.out, std::regex("\nwild,200,0,0,0,{28}failed: step [0-9]+; t = ")));
   // plot-data draws the runs that worked and leaves the failed one out.
   s.write("table.csv", r.out);
   const auto data = s.sh("SPHTUBE plot-data table.csv");

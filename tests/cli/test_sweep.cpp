@@ -1,6 +1,7 @@
 // sweep beyond one process: --plan, --one, --collect and --slurm through the
 // real binary, and GNU parallel running a plan (docs/SCALING.md).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <sstream>
 
 #include "shell.hpp"
@@ -14,6 +15,11 @@ namespace {
 
 // Six runs: two variants at three resolutions.
 const std::string kSweep = "--n 100:400:x2 --variant fixed --variant mm:viscosity.switch=morris-monaghan";
+// The cells of a table row that a run without norms leaves empty: 12
+// norms, 4 spatial means, 7 contact metrics, 4 orders; and the fields of a
+// result row: id, variant, n, steps, wall, ns, the 23 measured, status.
+constexpr std::size_t kEmptyCells = 12 + 4 + 7 + 4;
+constexpr std::size_t kResultFields = 6 + 12 + 4 + 7 + 1;
 
 // A table without its timing columns (wall_seconds and ns_per_particle_step,
 // the fourth and fifth): what must be the same however the runs ran.
@@ -113,7 +119,7 @@ TEST_CASE("sweep --collect names a missing run and its rerun completes the table
   CHECK(contains(gap.err, "1 of 6 runs have no result"));
   // The table marks it, and loses nothing else: the run after it has no
   // order (its predecessor is missing), every other row is whole.
-  CHECK(contains(gap.out, "\nfixed,200,0,0,0" + std::string(17, ',') + "missing\n"));
+  CHECK(contains(gap.out, "\nfixed,200,0,0,0" + std::string(kEmptyCells + 1, ',') + "missing\n"));
   CHECK(contains(gap.out, "\nfixed,400,"));
   CHECK(count_lines(gap.out) == 7);
   // Rerunning only that id completes the table.
@@ -139,7 +145,7 @@ TEST_CASE("sweep --collect names a failed run and keeps its row", "[cli][sweep]"
   CHECK(collected.err.rfind("sphtube sweep: run wild-n200 (plan line 2): failed: step ", 0) == 0);
   CHECK(count_lines(collected.err) == 1);
   CHECK(untimed(collected.out) == untimed(s.sh("SPHTUBE -q sweep " + sweep).out));
-  CHECK(contains(collected.out, "\nwild,200,0,0,0" + std::string(17, ',') + "failed: step "));
+  CHECK(contains(collected.out, "\nwild,200,0,0,0" + std::string(kEmptyCells + 1, ',') + "failed: step "));
 }
 
 TEST_CASE("sweep --collect rejects results that do not belong to the plan", "[cli][sweep]") {
@@ -151,7 +157,7 @@ TEST_CASE("sweep --collect rejects results that do not belong to the plan", "[cl
   auto r = s.sh("SPHTUBE sweep --collect study");
   CHECK(r.status == 1);
   CHECK(contains(r.err, "study/runs/other.csv:4: run default-n100 comes from another plan ("));
-  CHECK(contains(r.out, "\ndefault,100,0,0,0" + std::string(17, ',') + "missing\n"));
+  CHECK(contains(r.out, "\ndefault,100,0,0,0" + std::string(kEmptyCells + 1, ',') + "missing\n"));
   // A malformed result or plan is an error naming its file and line.
   s.write("study/runs/bad.csv", "# sphtube-sweep-run 1\n# run x\nvariant,n\n");
   r = s.sh("SPHTUBE sweep --collect study");
@@ -163,7 +169,7 @@ TEST_CASE("sweep --collect rejects results that do not belong to the plan", "[cl
   s.write("study/runs/bad.csv", "# run " + plan_line + s.sh("SPHTUBE sweep --one \"$(cat study/plan)\" | sed -n 3p").out +
                                     "default-n100,default,100,1.5\n");
   r = s.sh("SPHTUBE sweep --collect study");
-  CHECK(r.err == "sphtube sweep: error: study/runs/bad.csv:3: expected 19 fields, found 4\n");
+  CHECK(r.err == "sphtube sweep: error: study/runs/bad.csv:3: expected 30 fields, found 4\n");
   s.write("study/plan", "default-n100 version=1 scene=sod n=100 variant=default\nnot-a-run\n");
   r = s.sh("SPHTUBE sweep --collect study");
   CHECK(r.status == 1);
@@ -189,9 +195,10 @@ TEST_CASE("sweep --one runs a self-contained line and refuses a bad one", "[cli]
   const std::string table_line = local.out.substr(local.out.find("\ndefault,") + 1);
   const auto row = sphtube::split(result_line, ',');
   const auto table_row = sphtube::split(table_line, ',');
-  REQUIRE(row.size() == 19);
+  REQUIRE(row.size() == kResultFields);
   CHECK(row[6] == table_row[5]);    // L1_rho
   CHECK(row[17] == table_row[16]);  // Linf_u
+  for (std::size_t k = 18; k < 29; ++k) CHECK(row[k] == table_row[k - 1]);  // L1_spatial_rho ... wall_rho
   // A line of another version, or no line at all.
   auto r = s.sh("SPHTUBE sweep --one \"$(sed 's/version=[^ ]*/version=0.0.1/' plan)\"");
   CHECK(r.status == 1);
@@ -304,4 +311,39 @@ TEST_CASE("sweep --plan runs under GNU parallel with the local sweep's results",
   const auto piped = s.sh("SPHTUBE sweep --collect piped");
   REQUIRE(piped.status == 0);
   CHECK(untimed(piped.out) == untimed(local.out));
+}
+
+TEST_CASE("sweep carries compare's spatial means and contact metrics as columns", "[cli][sweep][contact]") {
+  Scratch s;
+  const auto table = s.sh("SPHTUBE -q sweep --n 200 --scene sod");
+  REQUIRE(table.status == 0);
+  const auto lines = sphtube::split(table.out, '\n');
+  const auto names = sphtube::split(lines.at(0), ',');
+  const auto row = sphtube::split(lines.at(1), ',');
+  REQUIRE(row.size() == names.size());
+  auto column = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    REQUIRE(at != names.end());
+    return std::string(row[static_cast<std::size_t>(at - names.begin())]);
+  };
+  // The same numbers as compare's CSV, to the last digit.
+  const auto csv = s.sh("SPHTUBE init -n 200 | SPHTUBE -q run | SPHTUBE compare --format csv").out;
+  auto cell = [&](const std::string& field, std::size_t k) {
+    for (const auto line : sphtube::split(csv, '\n'))
+      if (const auto fields = sphtube::split(line, ','); fields.size() > k && fields[0] == field)
+        return std::string(fields[k]);
+    return std::string("none");
+  };
+  CHECK(column("L1_spatial_rho") == cell("rho", 4));
+  CHECK(column("L1_spatial_u") == cell("u", 4));
+  CHECK(column("contact_p") == cell("p", 5));
+  CHECK(column("contact_u") == cell("u", 5));
+  CHECK(column("plateau_v") == cell("v", 6));
+  CHECK(column("head_rho") == cell("rho", 7));
+  CHECK(column("head_v") == cell("v", 7));
+  CHECK_FALSE(column("contact_p").empty());
+  // n/a is empty: Sod has no collision and no gas running into a wall.
+  CHECK(column("collision_rho").empty());
+  CHECK(column("wall_rho").empty());
+  CHECK(names.back() == "status");
 }

@@ -89,12 +89,13 @@ std::vector<SweepRow> run_sweep(const std::string& scene, const std::vector<std:
 void add_observed_orders(std::vector<SweepRow>& rows);
 
 // The work-precision table: a header line
-// "variant,n,steps,wall_seconds,ns_per_particle_step,L1_rho,...,Linf_u,order_rho,...,order_u,status"
-// and one line per row.
+// "variant,n,steps,wall_seconds,ns_per_particle_step,L1_rho,...,Linf_u,L1_spatial_rho,...,L1_spatial_u,
+// contact_p,contact_u,plateau_v,head_rho,head_v,collision_rho,wall_rho,order_rho,...,order_u,status"
+// (the contact metrics empty where n/a) and one line per row.
 std::string format_sweep_table(const std::vector<SweepRow>& rows);
 
 // The result of one run as `sweep --one` writes it: "# sphtube-sweep-run 1",
-// "# run <its plan line>", a header "id,variant,n,steps,...,Linf_u,status"
+// "# run <its plan line>", a header "id,variant,n,steps,...,Linf_u,L1_spatial_rho,...,wall_rho,status"
 // and the row (no orders: they belong to the ladder).
 std::string format_run_result(const SweepRun& run, const SweepRow& row);
 
