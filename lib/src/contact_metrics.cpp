@@ -103,10 +103,10 @@ void measure_plateaus(const Problem& pr, ContactMetrics& out) {
   double oscillation = 0.0;
   std::size_t count = 0;
   for (std::size_t i = 0; i < pr.s.size(); ++i) {
-    const double x = pr.s.x[i], margin = kFeatureWidthH * pr.s.h[i];
+    const double x = pr.s.x[i], margin = kFeatureWidthH * pr.s.h[i], edge = kWaveEdgeWidthH * pr.s.h[i];
     if (!inside(x, pr.window)) continue;
-    const bool on_left = x > left_edge + margin && x < pr.x_contact - margin;
-    const bool on_right = x > pr.x_contact + margin && x < right_edge - margin;
+    const bool on_left = x > left_edge + edge && x < pr.x_contact - margin;
+    const bool on_right = x > pr.x_contact + margin && x < right_edge - edge;
     if (!on_left && !on_right) continue;
     ++count;
     oscillation = std::max(oscillation, std::abs(pr.s.v[i] - st.v_star) / std::abs(st.v_star));

@@ -136,10 +136,14 @@ TEST_CASE("contact metrics: v off v* on a plateau is the post-shock oscillation"
   ContactMetrics c = metrics_of(s);
   REQUIRE(c.v_oscillation.value);
   CHECK(*c.v_oscillation.value == Approx(0.05).epsilon(1e-9));
-  // Within 3 h of the shock front it is the shock's profile, not an oscillation.
+  // Within 6 h of the shock front it is the shock's profile, not an
+  // oscillation (h is 2 spacings: 11 particles back is 5.5 h).
   Snapshot front = exact_snapshot("sod", kSodTime);
-  front.particles.v[nearest(front, shock) - 2] = 1.05 * st.v_star;
+  front.particles.v[nearest(front, shock) - 11] = 1.05 * st.v_star;
   CHECK(*metrics_of(front).v_oscillation.value == Approx(0.0).margin(kRoundOff));
+  // Beyond it, the plateau's (13 particles back: 6.5 h).
+  front.particles.v[nearest(front, shock) - 13] = 1.05 * st.v_star;
+  CHECK(*metrics_of(front).v_oscillation.value == Approx(0.05).epsilon(1e-9));
   // No v*, no relative oscillation: a stationary contact.
   const Snapshot still = exact_snapshot("stationary-contact", 1.0);
   c = metrics_of(still);

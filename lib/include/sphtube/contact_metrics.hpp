@@ -24,6 +24,13 @@ namespace sphtube {
 // smoothed jump of the default kernel has settled (the M4 kernel's support
 // is 2 h; the default scheme's shock spreads over 2 to 3 h on Sod).
 inline constexpr double kFeatureWidthH = 3.0;
+// How far from a wave's inner edge (a shock's front, a rarefaction's
+// tail) the star plateau begins, in units of h: the default scheme's shock
+// reaches v* only some 6 h behind its front (Sod, n = 1800: v 2.3% below
+// v* at 3 h, 0.6% at 5 h; beyond 6 h the largest deviation on the
+// plateaus, 0.24%, is at the rarefaction's tail), so a plateau that began
+// 3 h from the front would measure the shock's own profile.
+inline constexpr double kWaveEdgeWidthH = 6.0;
 
 // One metric: its value, or why it has none ("n/a").
 struct Metric {
@@ -45,8 +52,9 @@ struct ContactMetrics {
   // A smeared but monotone contact gives 0.
   Metric u_spike;
   // max |v_i - v*| / |v*| over the particles on the star plateaus, more
-  // than kFeatureWidthH h_i from the contact and from each wave's inner edge
-  // (a shock's front, a rarefaction's tail); n/a when v* = 0.
+  // than kFeatureWidthH h_i from the contact and kWaveEdgeWidthH h_i from
+  // each wave's inner edge (a shock's front, a rarefaction's tail); n/a
+  // when v* = 0.
   Metric v_oscillation;
   // Over the particles in the window ahead of a rarefaction's head (in the
   // undisturbed gas, rho_s, v_s, cs_s, where the exact solution is that
