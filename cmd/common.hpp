@@ -116,7 +116,7 @@ SnapshotSelection selection_of(const po::variables_map& vm);
 long bounded_option(const po::variables_map& vm, const std::string& name, long least, long most);
 
 // Threads (run --threads, sweep --threads and --jobs) beyond this are a typo:
-// libgomp fails or stalls creating ten thousand.
+// ten thousand threads stall a machine before the run starts.
 inline constexpr long kMaxThreads = 256;
 
 }  // namespace sphtube::cli

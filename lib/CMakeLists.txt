@@ -92,6 +92,7 @@ add_library(sphtube_core STATIC
   src/init.cpp
   src/simulation.cpp
   src/driver.cpp
+  src/scheme/thread_pool.cpp
   src/compare.cpp
   src/contact_metrics.cpp
   src/sweep.cpp
@@ -100,13 +101,12 @@ add_library(sphtube_core STATIC
 target_include_directories(sphtube_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_include_directories(sphtube_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The run's own thread pool (src/scheme/thread_pool.cpp) for `run --threads`.
 find_package(Threads REQUIRED)
-# OpenMP (GCC's libgomp) for `run --threads`: one run's particle loops.
-find_package(OpenMP REQUIRED)
-# No public header needs spdlog or OpenMP: the commands and tests that log
-# link spdlog themselves.
+# No public header needs spdlog: the commands and tests that log link
+# spdlog themselves.
 target_link_libraries(sphtube_core PUBLIC sphtube_text)
-target_link_libraries(sphtube_core PRIVATE sphtube_warnings spdlog::spdlog Threads::Threads OpenMP::OpenMP_CXX)
+target_link_libraries(sphtube_core PRIVATE sphtube_warnings spdlog::spdlog Threads::Threads)
 set_target_properties(sphtube_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(sphtube_core PRIVATE ${CMAKE_DL_LIBS})
 # The plugin directory relative to the binary's, the same in the build tree

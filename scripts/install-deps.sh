@@ -15,8 +15,8 @@ packages=(
   man-db groff-base
   parallel  # GNU parallel: the sweep tests run a plan with it (tests/cli/test_sweep.cpp)
   # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes
-  # (libclang_rt.fuzzer is in libclang-rt-14-dev), and clang's OpenMP
-  clang-14 libclang-rt-14-dev libomp-14-dev
+  # (libclang_rt.fuzzer is in libclang-rt-14-dev)
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

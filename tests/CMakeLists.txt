@@ -12,6 +12,7 @@ add_executable(sphtube_tests
   unit/test_plugin_host.cpp
   unit/test_text.cpp
   unit/test_terms.cpp
+  unit/test_threads.cpp
   unit/test_contact_metrics.cpp
   regression/test_conservation.cpp
   regression/test_sod.cpp
@@ -26,6 +27,8 @@ add_executable(sphtube_tests
   cli/test_sweep.cpp
 )
 target_link_libraries(sphtube_tests PRIVATE sphtube_core sphtube_warnings Catch2::Catch2 spdlog::spdlog)
+# The unit tests of the scheme's internals (the thread pool) include lib/src.
+target_include_directories(sphtube_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_compile_definitions(sphtube_tests PRIVATE
   SPHTUBE_BINARY="$<TARGET_FILE:sphtube>"
   SPHTUBE_VERSION="${PROJECT_VERSION}"

@@ -62,7 +62,7 @@ class Simulation {
 
 // Turns the scene's strings into the scheme's types once (docs/CODING.md, Terms) and
 // returns the simulation of `state` starting at `time`, step `step`, using
-// `threads` threads (OpenMP) for its loops. A run's numbers depend neither
+// `threads` threads (lib/src/scheme/thread_pool.hpp) for its loops. A run's numbers depend neither
 // on the machine's timing nor on `threads`: the pair pass's chunks are fixed
 // by the particle count (force_pass.hpp).
 // Given the last pass of the run that left `state` (a snapshot's), prepare()

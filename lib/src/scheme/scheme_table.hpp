@@ -114,13 +114,13 @@ std::unique_ptr<Simulation> make_sph_scheme(const SceneParams& p, ParticleState 
     const AdaptiveSmoothing<Kernel> smoothing{p.eta, std::sqrt(p.h_tolerance)};
     SchemeParts parts = table.with_alpha(GradHForce{});
     return std::make_unique<SphScheme<Kernel, AdaptiveSmoothing<Kernel>>>(
-        p, std::move(state), time, step, smoothing, std::move(parts.pass), std::move(parts.alpha_switch), threads,
+        p, std::move(state), time, step, smoothing, std::move(parts.pass), std::move(parts.alpha_switch), table.threads,
         std::move(last));
   }
   SchemeParts parts = table.with_alpha(FixedHForce{});
   return std::make_unique<SphScheme<Kernel, FixedSmoothing<Kernel>>>(p, std::move(state), time, step,
                                                                      FixedSmoothing<Kernel>{}, std::move(parts.pass),
-                                                                     std::move(parts.alpha_switch), threads,
+                                                                     std::move(parts.alpha_switch), table.threads,
                                                                      std::move(last));
 }
 

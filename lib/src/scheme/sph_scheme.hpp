@@ -38,12 +38,12 @@ template <class Kernel, class Smoothing>
 class SphScheme final : public Simulation {
  public:
   SphScheme(const SceneParams& scene, ParticleState state, double time, long step, Smoothing smoothing,
-            std::unique_ptr<ForcePass> pass, std::unique_ptr<AlphaSwitch> alpha_switch, int threads,
+            std::unique_ptr<ForcePass> pass, std::unique_ptr<AlphaSwitch> alpha_switch, Threads threads,
             LastPass last)
       : scene_(scene),
         eos_{scene.gamma},
         smoothing_(smoothing),
-        threads_(threads),
+        threads_(std::move(threads)),
         left_(left_end(scene)),
         right_(right_end(scene)),
         pass_(std::move(pass)),
