@@ -66,7 +66,7 @@ struct GammaConstants {
   double shock_b_factor;  // (gamma - 1) / (gamma + 1), B_K = this * p_K, eq. (4.8)
 };
 
-double sound_speed(const State& s, double gamma) { return IdealGas{gamma}.sound_speed(s.rho, s.p); }
+double sound_speed(const State& s, double gamma) noexcept { return IdealGas{gamma}.sound_speed(s.rho, s.p); }
 
 struct PressureFunctionValue {
   double f;      // f_K(p)
@@ -79,7 +79,7 @@ struct PressureFunctionValue {
 //   rarefaction (p <= p_K): f_K = 2 a_K / (gamma - 1) ((p / p_K)^z - 1),
 //                          f_K' = (p / p_K)^(-(gamma + 1) / (2 gamma)) / (rho_K a_K)
 //   A_K = 2 / ((gamma + 1) rho_K), B_K = (gamma - 1) / (gamma + 1) p_K.
-PressureFunctionValue pressure_function(double p, const State& k, double a_k, const GammaConstants& g) {
+PressureFunctionValue pressure_function(double p, const State& k, double a_k, const GammaConstants& g) noexcept {
   if (p > k.p) {
     const double a_coef = 2.0 / (g.gp1 * k.rho);
     const double b_coef = g.shock_b_factor * k.p;
@@ -127,7 +127,7 @@ bool check_state(const State& s, const std::string& side, double gamma) {
 
 // p_TR, Toro (2009) eq. (4.46): exact when both waves are rarefactions.
 //   p_TR = [(a_L + a_R - (gamma - 1)/2 (v_R - v_L)) / (a_L / p_L^z + a_R / p_R^z)]^(1/z)
-double two_rarefaction_pressure(const State& l, const State& r, double a_l, double a_r, const GammaConstants& g) {
+double two_rarefaction_pressure(const State& l, const State& r, double a_l, double a_r, const GammaConstants& g) noexcept {
   const double numerator = a_l + a_r - 0.5 * g.gm1 * (r.v - l.v);
   const double denominator = a_l / std::pow(l.p, g.z) + a_r / std::pow(r.p, g.z);
   return std::pow(numerator / denominator, 1.0 / g.z);
@@ -135,29 +135,32 @@ double two_rarefaction_pressure(const State& l, const State& r, double a_l, doub
 
 // p_PV, Toro (2009) eq. (4.47), without its clamp to positive values:
 //   p_PV = (p_L + p_R)/2 - (v_R - v_L)(rho_L + rho_R)(a_L + a_R)/8
-double pvrs_pressure(const State& l, const State& r, double a_l, double a_r) {
+double pvrs_pressure(const State& l, const State& r, double a_l, double a_r) noexcept {
   return 0.5 * (l.p + r.p) - 0.125 * (r.v - l.v) * (l.rho + r.rho) * (a_l + a_r);
 }
 
 // p_TS, Toro (2009) section 4.3.2 (two-shock approximation):
 //   p_TS = (g_L(p0) p_L + g_R(p0) p_R - (v_R - v_L)) / (g_L(p0) + g_R(p0)),
 //   g_K(p) = sqrt(A_K / (p + B_K)), p0 = the PVRS estimate.
-double two_shock_pressure(const State& l, const State& r, double p0, const GammaConstants& g) {
+double two_shock_pressure(const State& l, const State& r, double p0, const GammaConstants& g) noexcept {
   const auto g_k = [&](const State& k) { return std::sqrt(2.0 / (g.gp1 * k.rho) / (p0 + g.shock_b_factor * k.p)); };
   const double g_l = g_k(l);
   const double g_r = g_k(r);
   return (g_l * l.p + g_r * r.p - (r.v - l.v)) / (g_l + g_r);
 }
 
-struct PressureSolution {
+struct StarPressure {
   double p_star;
   int iterations;
+  StarStatus status;
 };
 
 // Root of f(p) = f_L(p) + f_R(p) + v_R - v_L for two non-vacuum states that
 // satisfy the pressure positivity condition (so f(0+) < 0 and p_star > 0).
-PressureSolution solve_star_pressure(const State& l, const State& r, double a_l, double a_r,
-                                     const GammaConstants& g) {
+// Never throws: a p_star that overflows or an iteration that does not
+// converge comes back as a status, for the pair loops that call it.
+StarPressure solve_star_pressure(const State& l, const State& r, double a_l, double a_r,
+                                 const GammaConstants& g) noexcept {
   const double dv = r.v - l.v;
   // f(p) and f'(p), plus the size of its round-off: a few eps times the
   // summands, below which the sign of f means nothing.
@@ -179,7 +182,7 @@ PressureSolution solve_star_pressure(const State& l, const State& r, double a_l,
   double p_hi = 0.0;
   double guess = 0.0;
   const Evaluation at_min = evaluate(p_min);
-  if (std::abs(at_min.f) <= at_min.noise) return {p_min, 0};
+  if (std::abs(at_min.f) <= at_min.noise) return {p_min, 0, StarStatus::kOk};
   const double f_min = at_min.f;
   if (f_min > 0.0) {
     // Two rarefactions (Toro 2009, section 4.3.1): p_TR is exact.
@@ -188,7 +191,7 @@ PressureSolution solve_star_pressure(const State& l, const State& r, double a_l,
   } else {
     p_lo = p_min;
     const Evaluation at_max = evaluate(p_max);
-    if (std::abs(at_max.f) <= at_max.noise) return {p_max, 0};
+    if (std::abs(at_max.f) <= at_max.noise) return {p_max, 0, StarStatus::kOk};
     const double f_max = at_max.f;
     const double p_pv = std::max(pvrs_pressure(l, r, a_l, a_r), p_min);
     guess = two_shock_pressure(l, r, p_pv, g);
@@ -201,9 +204,8 @@ PressureSolution solve_star_pressure(const State& l, const State& r, double a_l,
       while (evaluate(p_hi).f < 0.0) {
         p_lo = p_hi;
         p_hi *= 2.0;
-        if (!std::isfinite(p_hi) || ++doublings > kMaxBracketDoublings) {
-          throw ConfigError(describe("p_star overflows a double; velocity jump v_R - v_L", dv));
-        }
+        if (!std::isfinite(p_hi) || ++doublings > kMaxBracketDoublings)
+          return {kInfinity, doublings, StarStatus::kOverflow};
       }
     }
   }
@@ -220,7 +222,7 @@ PressureSolution solve_star_pressure(const State& l, const State& r, double a_l,
   double last_step = step_before_last;
   for (int iteration = 1; iteration <= kMaxIterations; ++iteration) {
     const Evaluation value = evaluate(p);
-    if (std::abs(value.f) <= value.noise) return {p, iteration};
+    if (std::abs(value.f) <= value.noise) return {p, iteration, StarStatus::kOk};
     if (value.f < 0.0) {
       p_lo = p;
     } else {
@@ -232,18 +234,18 @@ PressureSolution solve_star_pressure(const State& l, const State& r, double a_l,
     const double newton_step = value.f / value.slope;
     if (2.0 * std::abs(newton_step) <= kPressureRelTolerance * (2.0 * p - newton_step)) {
       const double next = p - newton_step;
-      return {(next >= p_lo && next <= p_hi) ? next : p, iteration};
+      return {(next >= p_lo && next <= p_hi) ? next : p, iteration, StarStatus::kOk};
     }
     double next = p - newton_step;
     if (!(next > p_lo && next < p_hi) || 2.0 * std::abs(newton_step) > std::abs(step_before_last)) next = bisect();
     step_before_last = last_step;
     last_step = next - p;
-    if (p_hi - p_lo <= kPressureRelTolerance * p_hi) return {next, iteration};
+    if (p_hi - p_lo <= kPressureRelTolerance * p_hi) return {next, iteration, StarStatus::kOk};
     p = next;
   }
   // Not reached in any measured case (see kMaxIterations); kept so that a
   // logic error can never pass as a result.
-  throw Error(describe("Newton iteration for p_star did not converge; last iterate p", p));
+  return {p, kMaxIterations, StarStatus::kNoConvergence};
 }
 
 // Fan of a rarefaction moving left into the left state, Toro (2009) section
@@ -273,14 +275,14 @@ constexpr State kVacuum{0.0, 0.0, 0.0};
 // Left-moving rarefaction into vacuum (or into a generated vacuum): head at
 // v_L - a_L, tail at the gas front S_*L = v_L + 2 a_L / (gamma - 1)
 // (Toro 2009, section 4.6).
-Wave left_rarefaction_to_vacuum(const State& l, double a_l, const GammaConstants& g) {
+Wave left_rarefaction_to_vacuum(const State& l, double a_l, const GammaConstants& g) noexcept {
   const double head = l.v - a_l;
   return {WaveKind::kRarefaction, head, head, l.v + 2.0 * a_l / g.gm1};
 }
 
 // Right-moving rarefaction into vacuum: head v_R + a_R, tail (gas front)
 // S_*R = v_R - 2 a_R / (gamma - 1) (Toro 2009, section 4.6).
-Wave right_rarefaction_to_vacuum(const State& r, double a_r, const GammaConstants& g) {
+Wave right_rarefaction_to_vacuum(const State& r, double a_r, const GammaConstants& g) noexcept {
   const double head = r.v + a_r;
   return {WaveKind::kRarefaction, head, head, r.v - 2.0 * a_r / g.gm1};
 }
@@ -304,6 +306,42 @@ double specific_internal_energy(const State& s, double gamma) noexcept {
   return IdealGas{gamma}.internal_energy(s.rho, s.p);
 }
 
+StarState star_state(const State& left, const State& right, double gamma) noexcept {
+  const GammaConstants g(gamma);
+  const bool left_vacuum = left.rho == 0.0;
+  const bool right_vacuum = right.rho == 0.0;
+  StarState star;
+  if (left_vacuum || right_vacuum) {
+    star.vacuum = true;
+    // The gas front of the side that is not vacuum (Toro 2009, section 4.6);
+    // 0 if both are.
+    if (!left_vacuum) star.v_star = left_rarefaction_to_vacuum(left, sound_speed(left, gamma), g).tail;
+    if (!right_vacuum) star.v_star = right_rarefaction_to_vacuum(right, sound_speed(right, gamma), g).tail;
+    return star;
+  }
+  const double a_l = sound_speed(left, gamma);
+  const double a_r = sound_speed(right, gamma);
+  // Pressure positivity condition, Toro (2009) section 4.6: with
+  // (Delta v)_crit <= v_R - v_L two rarefactions leave vacuum between them.
+  // Equality gives p_star = 0, a vacuum of zero width, treated the same way.
+  const double dv_crit = 2.0 * a_l / g.gm1 + 2.0 * a_r / g.gm1;
+  if (dv_crit <= right.v - left.v) {
+    star.vacuum = true;
+    star.v_star = 0.5 * (left_rarefaction_to_vacuum(left, a_l, g).tail + right_rarefaction_to_vacuum(right, a_r, g).tail);
+    return star;
+  }
+  const StarPressure solution = solve_star_pressure(left, right, a_l, a_r, g);
+  star.p_star = solution.p_star;
+  star.iterations = solution.iterations;
+  star.status = solution.status;
+  if (solution.status != StarStatus::kOk) return star;
+  // v_star = (v_L + v_R)/2 + (f_R(p_star) - f_L(p_star))/2, Toro (2009) eq. (4.9)
+  const double f_l = pressure_function(star.p_star, left, a_l, g).f;
+  const double f_r = pressure_function(star.p_star, right, a_r, g).f;
+  star.v_star = 0.5 * (left.v + right.v) + 0.5 * (f_r - f_l);
+  return star;
+}
+
 Solver::Solver(State left, State right, double gamma) : left_(left), right_(right), gamma_(gamma) {
   if (!std::isfinite(gamma) || !(gamma > 1.0)) throw ConfigError(describe("gamma must be finite and > 1", gamma));
   const bool left_vacuum = check_state(left_, "left", gamma_);
@@ -311,57 +349,46 @@ Solver::Solver(State left, State right, double gamma) : left_(left), right_(righ
   if (left_vacuum) left_ = kVacuum;
   if (right_vacuum) right_ = kVacuum;
   const GammaConstants g(gamma_);
+  const StarState star = star_state(left_, right_, gamma_);
+  if (star.status == StarStatus::kOverflow)
+    throw ConfigError(describe("p_star overflows a double; velocity jump v_R - v_L", right_.v - left_.v));
+  if (star.status == StarStatus::kNoConvergence)
+    throw Error(describe("Newton iteration for p_star did not converge; last iterate p", star.p_star));
+  star_.vacuum = star.vacuum;
+  star_.v_star = star.v_star;
 
   if (left_vacuum && right_vacuum) {
-    star_.vacuum = true;
     star_.vacuum_front_left = -kInfinity;
     star_.vacuum_front_right = kInfinity;
     return;
   }
   if (right_vacuum) {
-    const double a_l = sound_speed(left_, gamma_);
-    star_.vacuum = true;
-    star_.left = left_rarefaction_to_vacuum(left_, a_l, g);
+    star_.left = left_rarefaction_to_vacuum(left_, sound_speed(left_, gamma_), g);
     star_.vacuum_front_left = star_.left.tail;
     star_.vacuum_front_right = kInfinity;
-    star_.v_star = star_.vacuum_front_left;
     return;
   }
   if (left_vacuum) {
-    const double a_r = sound_speed(right_, gamma_);
-    star_.vacuum = true;
-    star_.right = right_rarefaction_to_vacuum(right_, a_r, g);
+    star_.right = right_rarefaction_to_vacuum(right_, sound_speed(right_, gamma_), g);
     star_.vacuum_front_left = -kInfinity;
     star_.vacuum_front_right = star_.right.tail;
-    star_.v_star = star_.vacuum_front_right;
     return;
   }
 
   const double a_l = sound_speed(left_, gamma_);
   const double a_r = sound_speed(right_, gamma_);
-  // Pressure positivity condition, Toro (2009) section 4.6: with
-  // (Delta v)_crit <= v_R - v_L two rarefactions leave vacuum between them.
-  // Equality gives p_star = 0, a vacuum of zero width, treated the same way.
-  const double dv_crit = 2.0 * a_l / g.gm1 + 2.0 * a_r / g.gm1;
-  if (dv_crit <= right_.v - left_.v) {
-    star_.vacuum = true;
+  if (star.vacuum) {
     star_.left = left_rarefaction_to_vacuum(left_, a_l, g);
     star_.right = right_rarefaction_to_vacuum(right_, a_r, g);
     star_.vacuum_front_left = star_.left.tail;
     star_.vacuum_front_right = star_.right.tail;
-    star_.v_star = 0.5 * (star_.vacuum_front_left + star_.vacuum_front_right);
     return;
   }
 
-  const PressureSolution solution = solve_star_pressure(left_, right_, a_l, a_r, g);
-  const double p_star = solution.p_star;
+  const double p_star = star.p_star;
   star_.p_star = p_star;
-  star_.iterations = solution.iterations;
-  // v_star = (v_L + v_R)/2 + (f_R(p_star) - f_L(p_star))/2, Toro (2009) eq. (4.9)
-  const double f_l = pressure_function(p_star, left_, a_l, g).f;
-  const double f_r = pressure_function(p_star, right_, a_r, g).f;
-  const double v_star = 0.5 * (left_.v + right_.v) + 0.5 * (f_r - f_l);
-  star_.v_star = v_star;
+  star_.iterations = star.iterations;
+  const double v_star = star.v_star;
   star_.vacuum_front_left = v_star;
   star_.vacuum_front_right = v_star;
 

@@ -65,6 +65,30 @@ struct StarRegion {
   int iterations = 0;
 };
 
+// Whether star_state() found p_star: kOverflow when p_star overflows a
+// double (an enormous velocity jump), kNoConvergence if the safeguarded
+// Newton loop ran out of passes (never seen in a measured case).
+enum class StarStatus { kOk, kOverflow, kNoConvergence };
+
+// The star region's pressure and velocity, what a pair of SPH particles
+// needs of the Riemann problem between them (Godunov SPH,
+// terms/godunov_force.hpp). p_star = 0 when vacuum is present (a side is
+// vacuum, or the pressure positivity condition fails); v_star as in
+// StarRegion.
+struct StarState {
+  double p_star = 0.0;
+  double v_star = 0.0;
+  int iterations = 0;
+  bool vacuum = false;
+  StarStatus status = StarStatus::kOk;
+};
+
+// The exact p_star and v_star (Toro 2009, ch. 4: the iteration of
+// Solver, which calls this), without the checks: each side must be gas
+// (rho > 0, p > 0, finite) or vacuum (rho = 0, p = 0); gamma > 1. Never
+// throws, so that a pair loop can call it; a failure is its status.
+StarState star_state(const State& left, const State& right, double gamma) noexcept;
+
 class Solver {
  public:
   // Throws sphtube::ConfigError, naming the quantity, for: gamma not finite or
