@@ -122,6 +122,14 @@ void check_scheme(const SceneParams& p, const Sources& s) {
     throw s.error("particles.n", "must be at most " + std::to_string(kMaxParticles) + ", got " + s.text("particles.n"));
   if (p.jump_width > 0.0 && (!is_riemann_problem(p) || is_vacuum(p.left) || is_vacuum(p.right)))
     throw s.error("particles.jump_width", "a smoothed jump needs two gas states (no vacuum, no domain.x1, no perturb)");
+  // Godunov SPH's dissipation is its Riemann solver's; another on top
+  // would be counted twice.
+  if (p.sph_force == ForceForm::kGsph && p.viscosity != ViscosityForm::kNone)
+    throw s.error("sph.force", "gsph takes its dissipation from the Riemann solver: viscosity.form must be none, got " +
+                                   s.text("viscosity.form"));
+  if (p.sph_force == ForceForm::kGsph && p.conductivity != ConductivityForm::kNone)
+    throw s.error("sph.force", "gsph takes its dissipation from the Riemann solver: conductivity.form must be none, "
+                               "got " + s.text("conductivity.form"));
   if (p.viscosity_switch != ViscositySwitch::kNone && p.viscosity == ViscosityForm::kNone)
     throw s.error("viscosity.switch", "sets the alpha of a viscosity, and viscosity.form is none");
   if (p.viscosity_switch != ViscositySwitch::kNone && (p.alpha_min < 0.0 || p.alpha_min > p.alpha))

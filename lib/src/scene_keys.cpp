@@ -214,6 +214,19 @@ void add_particle_rows(std::vector<Row>& rows) {
                          real(SPHTUBE_FIELD(eta), kPositive))});
   rows.push_back({{"sph.h_tolerance", "1e-10", "relative tolerance of the Newton-Raphson solve for h"},
                   real(SPHTUBE_FIELD(h_tolerance), kPositive)});
+  rows.push_back({{"sph.force", "standard",
+                   "standard (the pressure force with the viscosity and conductivity terms) or gsph "
+                   "(Godunov SPH, Inutsuka 2002: the force from the Riemann problem of each pair; "
+                   "needs viscosity.form and conductivity.form none)"},
+                  choice(SPHTUBE_FIELD(sph_force))});
+  rows.push_back({{"sph.riemann", "exact",
+                   "with gsph, the pair's star state: exact (Toro 2009, ch. 4) or hllc (Toro 2009, "
+                   "ch. 10, pressure-based wave speeds)"},
+                  choice(SPHTUBE_FIELD(riemann))});
+  rows.push_back({{"sph.reconstruction", "second",
+                   "with gsph, the pair's states at its midpoint: first (the particles' own) or "
+                   "second (linear, van Leer limited slopes)"},
+                  choice(SPHTUBE_FIELD(reconstruction))});
 }
 
 // [viscosity] and [conductivity].

@@ -330,3 +330,19 @@ TEST_CASE("a smoothed jump follows its profile and keeps the intended density aw
   CHECK_THROWS_AS(Scene::load("vacuum", {"particles.jump_width=1"}), ConfigError);
   CHECK_THROWS_AS(Scene::load("sod", {"particles.jump_width=-1"}), ConfigError);
 }
+
+TEST_CASE("gsph refuses an artificial viscosity or conductivity and names the keys", "[unit][scene][gsph]") {
+  // The Riemann solver is gsph's dissipation; sod's default viscosity is monaghan97.
+  CHECK_THROWS_AS(Scene::load("sod", {"sph.force=gsph"}), ConfigError);
+  CHECK_THROWS_WITH(Scene::load("sod", {"sph.force=gsph"}),
+                    Catch::Contains("sph.force") && Catch::Contains("viscosity.form must be none"));
+  CHECK_THROWS_WITH(Scene::load("sod", {"sph.force=gsph", "viscosity.form=none", "conductivity.form=price08"}),
+                    Catch::Contains("sph.force") && Catch::Contains("conductivity.form must be none"));
+  CHECK_NOTHROW(Scene::load("sod", {"sph.force=gsph", "viscosity.form=none"}));
+  const SceneParams p = Scene::load("sod-gsph").params();
+  CHECK(p.sph_force == ForceForm::kGsph);
+  CHECK(p.riemann == RiemannSolverKind::kExact);
+  CHECK(p.reconstruction == Reconstruction::kSecond);
+  CHECK(Scene::load("sod").params().sph_force == ForceForm::kStandard);
+  CHECK_THROWS_WITH(Scene::load("sod-gsph", {"sph.riemann=roe"}), Catch::Contains("exact, hllc"));
+}

@@ -2,6 +2,7 @@
 // built by hand, against its formula written out here: the expected values
 // never call the term's own helpers, so a wrong coefficient or sign in a
 // term shows as a failed test, not only as a slightly larger L1 error.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <tuple>
@@ -11,12 +12,17 @@
 #include "sphtube/kernel.hpp"
 #include "sphtube/terms/courant_condition.hpp"
 #include "sphtube/terms/cullen_dehnen_switch.hpp"
+#include "sphtube/riemann.hpp"
 #include "sphtube/terms/fixed_h_force.hpp"
+#include "sphtube/terms/godunov_force.hpp"
 #include "sphtube/terms/grad_h_force.hpp"
 #include "sphtube/terms/monaghan97_viscosity.hpp"
 #include "sphtube/terms/morris_monaghan_switch.hpp"
 #include "sphtube/terms/price08_conductivity.hpp"
 #include "sphtube/terms/price18_switch.hpp"
+#include "sphtube/terms/reconstruction.hpp"
+#include "sphtube/terms/riemann_exact.hpp"
+#include "sphtube/terms/riemann_hllc.hpp"
 #include "sphtube/terms/summation_density.hpp"
 #include "sphtube/terms/velocity_divergence.hpp"
 #include "sphtube/terms/worksheet_viscosity.hpp"
@@ -689,4 +695,208 @@ TEST_CASE("summation density and h = eta m / rho on a lattice, Omega against a f
     CHECK(res.rho == Approx(lattice_rho(f, kCentre, h_guess)).epsilon(kRoundOff));
     CHECK(res.omega == 1.0);
   }
+}
+
+namespace {
+
+constexpr double kGammaGsph = 1.4;
+constexpr double kWeakJump = 0.05;
+
+// Riemann problems (rho, v, p left | right) for the star-state checks:
+// Sod, Toro (2009) tests 1-5's states, a strong shock and two weak jumps.
+struct StatePair {
+  riemann::State left, right;
+};
+const StatePair kStarCases[] = {
+    {{1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}},           // Sod
+    {{1.0, 0.75, 1.0}, {0.125, 0.0, 0.1}},          // Toro test 1
+    {{1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}},            // test 2, two rarefactions
+    {{1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}},         // test 3
+    {{5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.095}},  // test 5
+    {{1.0, 0.3, 1.0}, {0.5, -0.2, 0.32}},           // the pair of left_particle / right_particle
+    {{1.0, 0.0, 1.0}, {1.01, -0.005, 1.02}},        // weak
+    {{1.0, 0.01, 1.0}, {0.99, 0.0, 0.985}},         // weak
+};
+
+// Godunov SPH's pair, written out (terms/godunov_force.hpp's header),
+// with the exact star state of riemann::Solver for the first-order states:
+//   force = p* (P_i grad_i + P_j grad_j), P = 1 / (Omega rho^2),
+//   heat_i = force (v_i - v*), heat_j = force (v* - v_j)
+PairForce gsph_pair_expected(const Particle& a, const Particle& b) {
+  const riemann::Solver exact({a.rho, a.v, a.p}, {b.rho, b.v, b.p}, kGammaGsph);
+  const double p_star = exact.star().p_star, v_star = exact.star().v_star;
+  const double force = p_star * (m4_grad(a.x, b.x, a.h) / (a.omega * a.rho * a.rho) +
+                                 m4_grad(a.x, b.x, b.h) / (b.omega * b.rho * b.rho));
+  return {force, force * (a.v - v_star), force * (v_star - b.v)};
+}
+
+template <class Term>
+void check_gsph_pair_conserves(const Term& term) {
+  const std::vector<Particle> ps = {left_particle(0.3), right_particle(-0.2)};
+  const Fluid f = make_fluid(ps);
+  const PairForce out = pair_force(term, f, make_state(f));
+  const double m_i = ps[0].m, m_j = ps[1].m;
+  const double dv_i = -m_j * out.force, dv_j = m_i * out.force;
+  const double du_i = m_j * out.heat_i, du_j = m_i * out.heat_j;
+  CHECK(m_i * dv_i + m_j * dv_j == Approx(0.0).margin(kRoundOff));
+  // the pair's kinetic energy change plus its heating: zero
+  CHECK(m_i * ps[0].v * dv_i + m_j * ps[1].v * dv_j + m_i * du_i + m_j * du_j == Approx(0.0).margin(kRoundOff));
+  CHECK(out.force > 0.0);  // p* > 0 pushes the pair apart
+  // the pair's net heating is its compression work: v_ij > 0 here
+  CHECK(out.heat_i + out.heat_j > 0.0);
+  // mirrored (j's particle on the left): the same force, the heats swapped
+  const Fluid g = make_fluid(mirrored(ps));
+  const PairForce back = pair_force(term, g, make_state(g));
+  CHECK(back.force == Approx(out.force).epsilon(kRoundOff));
+  CHECK(back.heat_i == Approx(out.heat_j).epsilon(kRoundOff));
+  CHECK(back.heat_j == Approx(out.heat_i).epsilon(kRoundOff));
+}
+
+}  // namespace
+
+TEST_CASE("exact star state: riemann::Solver's p_star and v_star for every pair of states", "[unit][terms][gsph]") {
+  const ExactStar star{kGammaGsph};
+  for (const StatePair& c : kStarCases) {
+    const riemann::Solver exact(c.left, c.right, kGammaGsph);
+    const riemann::StarState s = star(c.left, c.right);
+    INFO("left " << c.left.rho << " " << c.left.v << " " << c.left.p << " | right " << c.right.rho << " "
+                 << c.right.v << " " << c.right.p);
+    CHECK(s.status == riemann::StarStatus::kOk);
+    CHECK(s.p_star == exact.star().p_star);  // one implementation: the same bits
+    CHECK(s.v_star == exact.star().v_star);
+  }
+  // vacuum generated (Toro 2009, sect. 4.6: v_R - v_L = 8 > 2 (a_L + a_R) / (gamma - 1) = 7.5)
+  const riemann::StarState apart = star({1.0, -4.0, 0.4}, {1.0, 4.0, 0.4});
+  CHECK(apart.vacuum);
+  CHECK(apart.p_star == 0.0);
+  CHECK(apart.v_star == Approx(0.0).margin(kRoundOff));
+}
+
+TEST_CASE("HLLC star state: close to the exact one, closer on weak jumps, p* = 0 for vacuum", "[unit][terms][gsph]") {
+  const HllcStar star{kGammaGsph};
+  for (const StatePair& c : kStarCases) {
+    const riemann::Solver exact(c.left, c.right, kGammaGsph);
+    const riemann::StarState s = star(c.left, c.right);
+    const double p_exact = exact.star().p_star, v_exact = exact.star().v_star;
+    INFO("left " << c.left.rho << " " << c.left.v << " " << c.left.p << " | right " << c.right.rho << " "
+                 << c.right.v << " " << c.right.p << ": p* " << s.p_star << " (exact " << p_exact << "), v* "
+                 << s.v_star << " (exact " << v_exact << ")");
+    // The scale of velocities here: the larger sound speed; a weak problem
+    // has jumps of a few per cent in rho, p and v / a.
+    const double a = std::sqrt(kGammaGsph * std::max(c.left.p / c.left.rho, c.right.p / c.right.rho));
+    const double jump = std::max({std::abs(c.left.p - c.right.p) / std::min(c.left.p, c.right.p),
+                                  std::abs(c.left.rho - c.right.rho) / std::min(c.left.rho, c.right.rho),
+                                  std::abs(c.left.v - c.right.v) / a});
+    CHECK(s.p_star >= 0.0);
+    if (jump < kWeakJump) {
+      // the error is second order in the jump: measured 1.0e-5 and 5.5e-7
+      // relative in p*, 7.4e-6 a and 4.2e-7 a in v* (jumps 2% and 1.5%)
+      CHECK(s.p_star == Approx(p_exact).epsilon(1e-4));
+      CHECK(s.v_star == Approx(v_exact).margin(1e-5 * a));
+    } else {
+      // HLLC's star state is an average over the fans, not theirs: measured
+      // worst 27% in p* (Toro's test 5), 0.27 a in v* (Sod), and p* = 0 for
+      // the 123 problem's 0.0019 (a margin of 1% of the larger pressure).
+      CHECK(s.p_star == Approx(p_exact).epsilon(0.3).margin(0.01 * std::max(c.left.p, c.right.p)));
+      CHECK(s.v_star == Approx(v_exact).margin(0.3 * a));
+    }
+  }
+  const riemann::StarState apart = star({1.0, -4.0, 0.4}, {1.0, 4.0, 0.4});
+  CHECK(apart.p_star == 0.0);
+  CHECK(apart.v_star == Approx(0.0).margin(kRoundOff));
+}
+
+TEST_CASE("Godunov SPH pair with the exact solver: the written-out force and heating", "[unit][terms][gsph]") {
+  const std::vector<Particle> ps = {left_particle(0.3), right_particle(-0.2)};
+  const Fluid f = make_fluid(ps);
+  const PairForce e = gsph_pair_expected(ps[0], ps[1]);
+  const PairForce out = pair_force(GodunovForce<ExactStar, FirstOrder, true>{{}, {kGammaGsph}}, f, make_state(f));
+  CHECK(out.force == Approx(e.force).epsilon(kRoundOff));
+  CHECK(out.heat_i == Approx(e.heat_i).epsilon(kRoundOff));
+  CHECK(out.heat_j == Approx(e.heat_j).epsilon(kRoundOff));
+}
+
+TEST_CASE("Godunov SPH pair: momentum and energy conserved per pair for each solver and order",
+          "[unit][terms][gsph]") {
+  SECTION("exact first") { check_gsph_pair_conserves(GodunovForce<ExactStar, FirstOrder, true>{{}, {kGammaGsph}}); }
+  SECTION("exact second") { check_gsph_pair_conserves(GodunovForce<ExactStar, SecondOrder, true>{{}, {kGammaGsph}}); }
+  SECTION("hllc first") { check_gsph_pair_conserves(GodunovForce<HllcStar, FirstOrder, false>{{}, {kGammaGsph}}); }
+  SECTION("hllc second") { check_gsph_pair_conserves(GodunovForce<HllcStar, SecondOrder, false>{{}, {kGammaGsph}}); }
+}
+
+namespace {
+
+// The rates of lattice particle k from all its pairs, as the pass sums them.
+template <class Term>
+std::pair<double, double> lattice_rates(const Term& term, const Fluid& f, std::size_t k) {
+  const ParticleState s = make_state(f);
+  double dv = 0.0, du = 0.0;
+  for (std::size_t j = 0; j < f.size(); ++j) {
+    if (j == k) continue;
+    const std::size_t left = std::min(j, k), right = std::max(j, k);
+    const Pair pr = make_pair<KernelM4>(f, left, right);
+    PairForce out;
+    typename Term::Sum sum_i{}, sum_j{};
+    term.pair(pr, input_of(term, s, left, f, left), input_of(term, s, right, f, right), out, sum_i, sum_j);
+    const double m_other = f.m[j];
+    dv += k == left ? -m_other * out.force : m_other * out.force;
+    du += m_other * (k == left ? out.heat_i : out.heat_j);
+  }
+  return {dv, du};
+}
+
+}  // namespace
+
+TEST_CASE("Godunov SPH on a uniform state: no force or heating, first and second order alike",
+          "[unit][terms][gsph]") {
+  Fluid f = make_lattice(kEtaLattice * kDx);
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    f.rho[k] = 1.0;
+    f.v[k] = 0.2;
+    f.p[k] = 0.7;
+  }
+  const GodunovForce<ExactStar, FirstOrder, false> first{{}, {kGammaGsph}};
+  const GodunovForce<ExactStar, SecondOrder, false> second{{}, {kGammaGsph}};
+  const SecondOrder::Slopes slopes = SecondOrder::slopes(f, kCentre);
+  CHECK(slopes.rho == 0.0);
+  CHECK(slopes.v == 0.0);
+  CHECK(slopes.p == 0.0);
+  const auto [dv_first, du_first] = lattice_rates(first, f, kCentre);
+  const auto [dv_second, du_second] = lattice_rates(second, f, kCentre);
+  // p* = p and v* = v for equal states: the kernel's odd gradient cancels
+  // pair by pair on the symmetric lattice, and v_i - v* = 0.
+  CHECK(dv_first == Approx(0.0).margin(kRoundOff));
+  CHECK(du_first == 0.0);
+  CHECK(dv_second == dv_first);
+  CHECK(du_second == du_first);
+}
+
+TEST_CASE("second-order slopes: van Leer's limiter, zero at an extremum, exact on a line", "[unit][terms][gsph]") {
+  // three particles 0.1 apart; rho differences 0.1 and 0.3 to the left and
+  // right of the middle one: d_- = 1, d_+ = 3, s = 2 d_- d_+ / (d_- + d_+) = 1.5
+  std::vector<Particle> ps = {left_particle(0.0), left_particle(0.0), left_particle(0.0)};
+  for (std::size_t k = 0; k < ps.size(); ++k) ps[k].x = 0.1 * static_cast<double>(k);
+  ps[0].rho = 1.0;
+  ps[1].rho = 1.1;
+  ps[2].rho = 1.4;
+  // v: a maximum at the middle (an extremum): slope 0
+  ps[0].v = 0.1;
+  ps[1].v = 0.5;
+  ps[2].v = 0.2;
+  // p: on a line, slope 2 on both sides: the limited slope is the line's
+  ps[0].p = 1.0;
+  ps[1].p = 1.2;
+  ps[2].p = 1.4;
+  const Fluid f = make_fluid(ps);
+  const SecondOrder::Slopes s = SecondOrder::slopes(f, 1);
+  CHECK(s.rho == Approx(1.5).epsilon(kRoundOff));
+  CHECK(s.v == 0.0);
+  CHECK(s.p == Approx(2.0).epsilon(kRoundOff));
+  // the ends of the extended particles (an open end) have none
+  CHECK(SecondOrder::slopes(f, 0).rho == 0.0);
+  CHECK(SecondOrder::slopes(f, 2).p == 0.0);
+  // a face value: half the spacing along the slope, kept between the two particles
+  CHECK(SecondOrder::face(1.1, 1.5, 1.4, 0.05) == Approx(1.175).epsilon(kRoundOff));
+  CHECK(SecondOrder::face(1.1, 1.5, 1.4, 0.5) == 1.4);
+  CHECK(SecondOrder::face(1.1, 1.5, 1.0, 0.05) == 1.1);
 }

@@ -35,6 +35,11 @@ bool is_initial_condition_key(const std::string& key);
 enum class Boundary { kWall, kFrozen, kPeriodic, kOpen };
 enum class Placement { kEqualMass, kEqualSpacing };
 enum class SmoothingRule { kFixed, kAdaptive };
+// kStandard: the pressure force (grad-h or fixed h) plus the viscosity and
+// conductivity terms; kGsph: Godunov SPH (terms/godunov_force.hpp).
+enum class ForceForm { kStandard, kGsph };
+enum class RiemannSolverKind { kExact, kHllc };
+enum class Reconstruction { kFirst, kSecond };
 enum class ViscosityForm { kNone, kWorksheet, kMonaghan97 };
 enum class ViscositySwitch { kNone, kMorrisMonaghan, kCullenDehnen, kPrice18 };
 enum class ConductivityForm { kNone, kPrice08 };
@@ -54,6 +59,12 @@ inline constexpr EnumName<Placement> kPlacementNames[] = {{"equal-mass", Placeme
                                                           {"equal-spacing", Placement::kEqualSpacing}};
 inline constexpr EnumName<SmoothingRule> kSmoothingRuleNames[] = {{"adaptive", SmoothingRule::kAdaptive},
                                                                   {"fixed", SmoothingRule::kFixed}};
+inline constexpr EnumName<ForceForm> kForceFormNames[] = {{"standard", ForceForm::kStandard},
+                                                          {"gsph", ForceForm::kGsph}};
+inline constexpr EnumName<RiemannSolverKind> kRiemannSolverNames[] = {{"exact", RiemannSolverKind::kExact},
+                                                                      {"hllc", RiemannSolverKind::kHllc}};
+inline constexpr EnumName<Reconstruction> kReconstructionNames[] = {{"first", Reconstruction::kFirst},
+                                                                    {"second", Reconstruction::kSecond}};
 inline constexpr EnumName<ViscosityForm> kViscosityFormNames[] = {
     {"monaghan97", ViscosityForm::kMonaghan97}, {"worksheet", ViscosityForm::kWorksheet}, {"none", ViscosityForm::kNone}};
 inline constexpr EnumName<ViscositySwitch> kViscositySwitchNames[] = {
@@ -90,6 +101,9 @@ inline constexpr EnumName<PerturbRegion> kPerturbRegionNames[] = {
 constexpr std::span<const EnumName<Boundary>> enum_names(Boundary) { return kBoundaryNames; }
 constexpr std::span<const EnumName<Placement>> enum_names(Placement) { return kPlacementNames; }
 constexpr std::span<const EnumName<SmoothingRule>> enum_names(SmoothingRule) { return kSmoothingRuleNames; }
+constexpr std::span<const EnumName<ForceForm>> enum_names(ForceForm) { return kForceFormNames; }
+constexpr std::span<const EnumName<RiemannSolverKind>> enum_names(RiemannSolverKind) { return kRiemannSolverNames; }
+constexpr std::span<const EnumName<Reconstruction>> enum_names(Reconstruction) { return kReconstructionNames; }
 constexpr std::span<const EnumName<ViscosityForm>> enum_names(ViscosityForm) { return kViscosityFormNames; }
 constexpr std::span<const EnumName<ViscositySwitch>> enum_names(ViscositySwitch) { return kViscositySwitchNames; }
 constexpr std::span<const EnumName<ConductivityForm>> enum_names(ConductivityForm) { return kConductivityFormNames; }
@@ -150,6 +164,9 @@ struct SceneParams {
   SmoothingRule smoothing;
   double eta;
   double h_tolerance;
+  ForceForm sph_force;
+  RiemannSolverKind riemann;          // with gsph
+  Reconstruction reconstruction;      // with gsph
   ViscosityForm viscosity;
   double alpha, beta, epsilon;
   ViscositySwitch viscosity_switch;

@@ -16,11 +16,15 @@
 #include "sphtube/terms/courant_condition.hpp"
 #include "sphtube/terms/cullen_dehnen_switch.hpp"
 #include "sphtube/terms/fixed_h_force.hpp"
+#include "sphtube/terms/godunov_force.hpp"
 #include "sphtube/terms/grad_h_force.hpp"
 #include "sphtube/terms/monaghan97_viscosity.hpp"
 #include "sphtube/terms/morris_monaghan_switch.hpp"
 #include "sphtube/terms/price08_conductivity.hpp"
 #include "sphtube/terms/price18_switch.hpp"
+#include "sphtube/terms/reconstruction.hpp"
+#include "sphtube/terms/riemann_exact.hpp"
+#include "sphtube/terms/riemann_hllc.hpp"
 #include "sphtube/terms/summation_density.hpp"
 #include "sphtube/terms/velocity_divergence.hpp"
 #include "sphtube/terms/worksheet_viscosity.hpp"
@@ -54,8 +58,8 @@ struct SchemeTable {
   // each particle's (ParticleAlpha); so only these lists get one.
   template <class Alpha, class Force, class... Terms>
   SchemeParts with_switch(Force force, Terms... terms) const {
-    // adaptive h, and so the grad-h force, needs div v for dh/dt
-    constexpr bool kAdaptive = std::is_same_v<Force, GradHForce>;
+    // adaptive h (the grad-h force, or gsph with adaptive h) needs div v for dh/dt
+    constexpr bool kAdaptive = Force::kAdaptiveH;
     const VelocityDivergence div_v{{}, kAdaptive, {}};
     if constexpr (std::is_same_v<Alpha, ParticleAlpha>) {
       const double a_max = p.alpha, a_min = p.alpha_min;
@@ -97,6 +101,25 @@ struct SchemeTable {
     }
     throw ConfigError("unknown viscosity form");
   }
+  // Godunov SPH: the scene's Riemann solver and reconstruction as types,
+  // and no viscosity or conductivity (scene.cpp refuses them).
+  template <bool kAdaptive, class Star>
+  SchemeParts with_reconstruction(Star star) const {
+    if (p.reconstruction == Reconstruction::kFirst)
+      return with_switch<void>(GodunovForce<Star, FirstOrder, kAdaptive>{{}, star});
+    return with_switch<void>(GodunovForce<Star, SecondOrder, kAdaptive>{{}, star});
+  }
+  template <bool kAdaptive>
+  SchemeParts with_godunov() const {
+    if (p.riemann == RiemannSolverKind::kHllc) return with_reconstruction<kAdaptive>(HllcStar{p.gamma});
+    return with_reconstruction<kAdaptive>(ExactStar{p.gamma});
+  }
+  // The scene's force form, with the grad-h (kAdaptive) or fixed-h pressure force.
+  template <bool kAdaptive, class Force>
+  SchemeParts with_force(Force force) const {
+    if (p.sph_force == ForceForm::kGsph) return with_godunov<kAdaptive>();
+    return with_alpha(force);
+  }
   // A switch gives each particle its alpha; without one every pair has the scene's.
   template <class Force>
   SchemeParts with_alpha(Force force) const {
@@ -112,12 +135,12 @@ std::unique_ptr<Simulation> make_sph_scheme(const SceneParams& p, ParticleState 
   const SchemeTable<Kernel> table{p, Threads(threads)};
   if (p.smoothing == SmoothingRule::kAdaptive) {
     const AdaptiveSmoothing<Kernel> smoothing{p.eta, std::sqrt(p.h_tolerance)};
-    SchemeParts parts = table.with_alpha(GradHForce{});
+    SchemeParts parts = table.template with_force<true>(GradHForce{});
     return std::make_unique<SphScheme<Kernel, AdaptiveSmoothing<Kernel>>>(
         p, std::move(state), time, step, smoothing, std::move(parts.pass), std::move(parts.alpha_switch), threads,
         std::move(last));
   }
-  SchemeParts parts = table.with_alpha(FixedHForce{});
+  SchemeParts parts = table.template with_force<false>(FixedHForce{});
   return std::make_unique<SphScheme<Kernel, FixedSmoothing<Kernel>>>(p, std::move(state), time, step,
                                                                      FixedSmoothing<Kernel>{}, std::move(parts.pass),
                                                                      std::move(parts.alpha_switch), threads,

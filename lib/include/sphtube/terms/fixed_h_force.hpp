@@ -11,6 +11,7 @@
 namespace sphtube {
 
 struct FixedHForce : TermBase {
+  static constexpr bool kAdaptiveH = false;
   struct Input {
     double pressure_term;  // p / rho^2
   };

@@ -11,6 +11,7 @@
 namespace sphtube {
 
 struct GradHForce : TermBase {
+  static constexpr bool kAdaptiveH = true;  // with_switch adds div v for dh/dt
   struct Input {
     double pressure_term;  // p / (Omega rho^2)
   };
