@@ -15,6 +15,7 @@ add_executable(sphtube_tests
   regression/test_conservation.cpp
   regression/test_sod.cpp
   regression/test_scenes.cpp
+  regression/test_gsph.cpp
   cli/test_cli.cpp
   cli/test_formats.cpp
   cli/test_plot_data.cpp

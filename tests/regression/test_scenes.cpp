@@ -71,6 +71,9 @@ const std::vector<ExactCase> kExactCases = {
     {"sod-cullen-dehnen", 450, 3.4492e-3, 1.87},   // v 5.64e-3, p 4.29e-3, u 7.97e-3; n/2 6.47e-3
     {"sod-price18", 450, 3.5987e-3, 1.87},         // v 6.26e-3, p 4.51e-3, u 8.33e-3; n/2 6.74e-3
     {"sod-conductivity", 450, 3.3644e-3, 1.89},    // v 5.68e-3, p 3.34e-3, u 1.07e-2; n/2 6.35e-3
+    // Godunov SPH (sph.force = gsph, exact solver, second order), sod's
+    // kernel and eta otherwise; measured at n/2 7.75e-3, at 2n 2.19e-3
+    {"sod-gsph", 450, 4.1279e-3, 1.88},            // v 6.42e-3, p 4.97e-3, u 9.66e-3; n/2 7.75e-3
 };
 constexpr double kBoundSlack = 1.05;
 constexpr double kRatioSlack = 0.9;
