@@ -4,8 +4,8 @@
 # one coefficient or a flipped sign in one contribution. The script applies
 # it to a copy of lib/include (the tree and its build are never touched),
 # compiles the unit tests against the copy, runs each test case, and prints
-# the mutant with the test cases that failed, or SURVIVED. All 64 take
-# about 5 minutes (one compile each); exit status 1 if any survives.
+# the mutant with the test cases that failed, or SURVIVED. All 73 take
+# about 6 minutes (one compile each); exit status 1 if any survives.
 #   scripts/mutate-terms.sh [ID ...]   (default: every mutant)
 # The library's regression scenes are not rerun here: a mutant there needs
 # the scheme rebuilt (sod-morris-monaghan, sod-cullen-dehnen and
@@ -83,14 +83,25 @@ S1|summation_density.hpp|s/1\.0 + h_new \/ rho \* drho_dh/1.0 + 2.0 * h_new \/ r
 S2|summation_density.hpp|s/1\.0 + h_new \/ rho/1.0 - h_new \/ rho/|Omega's term sign
 S3|summation_density.hpp|s/const double rho_h = eta \* m/const double rho_h = 2.0 * eta * m/|h = eta m / rho, eta x 2
 S4|summation_density.hpp|s/-scale \* inv_h \* sum_g/-2.0 * scale * inv_h * sum_g/|drho/dh x 2
+GS1|godunov_force.hpp|s/out\.force = s\.p_star \*/out.force = 2.0 * s.p_star */|gsph p* x 2
+GS2|godunov_force.hpp|s/out\.heat_i = out\.force \* (in_i\.state\.v - s\.v_star)/out.heat_i = out.force * (s.v_star - in_i.state.v)/;s/out\.heat_j = out\.force \* (s\.v_star - in_j\.state\.v)/out.heat_j = out.force * (in_j.state.v - s.v_star)/|gsph heating sign
+GS3|godunov_force.hpp|s/star(left, right)/star(right, left)/|gsph left and right states swapped
+GS4|godunov_force.hpp|s/in_j\.pressure_term \* pr\.grad_j)/in_j.pressure_term * pr.grad_i)/|gsph j's gradient at h_i
+GS5|reconstruction.hpp|s/return product > 0\.0 ? 2\.0 \* product \/ (minus + plus) : 0\.0;/return 0.5 * (minus + plus);/|slope limiter off (central difference)
+GS6|reconstruction.hpp|s/return std::clamp(own + offset \* slope, std::min(own, other), std::max(own, other));/return own + offset * slope;/|face values not kept between the pair's
+GS7|reconstruction.hpp|s/face(own\.rho, s\.rho, other\.rho, -half_r)/face(own.rho, s.rho, other.rho, half_r)/|right state's rho on the wrong side
+GS8|riemann_hllc.hpp|s/p_0 <= p_k ? 1\.0/p_0 >= p_k ? 1.0/|HLLC shock factor q_K for the wrong branch
+GS9|riemann_hllc.hpp|s/0\.5 \* (left\.p + right\.p + mass_l/0.25 * (left.p + right.p + mass_l/|HLLC p* / 2
 LIST
 )
 
 echo '#include <catch2/catch.hpp>' >"$work/main.cpp"
 "$cxx" "${flags[@]}" -DCATCH_CONFIG_MAIN -c "$work/main.cpp" -o "$work/main.o"
+# the exact Riemann solver that the gsph terms call (no term header is in it)
+"$cxx" "${flags[@]}" -I"$top/lib/include" -c "$top/lib/src/riemann.cpp" -o "$work/riemann.o"
 # the unmutated headers first: every test must pass, or a failure says nothing
 "$cxx" "${flags[@]}" -I"$top/lib/include" -c "$top/tests/unit/test_terms.cpp" -o "$work/terms.o"
-"$cxx" "$work/main.o" "$work/terms.o" -o "$work/terms"
+"$cxx" "$work/main.o" "$work/terms.o" "$work/riemann.o" -o "$work/terms"
 "$work/terms" >/dev/null || { echo "the unit tests fail on the unmutated terms" >&2; exit 2; }
 survived=0
 while IFS='|' read -r id header expr what; do
@@ -104,7 +115,7 @@ while IFS='|' read -r id header expr what; do
     continue
   fi
   "$cxx" "${flags[@]}" -I"$work/include" -c "$top/tests/unit/test_terms.cpp" -o "$work/terms.o"
-  "$cxx" "$work/main.o" "$work/terms.o" -o "$work/terms"
+  "$cxx" "$work/main.o" "$work/terms.o" "$work/riemann.o" -o "$work/terms"
   # the test cases whose overall result is a failure, from Catch's XML report
   failed=$("$work/terms" -r xml 2>/dev/null |
     awk '/<TestCase name="/ { sub(/.*<TestCase name="/, ""); sub(/".*/, ""); name = $0 }

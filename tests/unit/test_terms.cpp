@@ -900,3 +900,38 @@ TEST_CASE("second-order slopes: van Leer's limiter, zero at an extremum, exact o
   CHECK(SecondOrder::face(1.1, 1.5, 1.4, 0.5) == 1.4);
   CHECK(SecondOrder::face(1.1, 1.5, 1.0, 0.05) == 1.1);
 }
+
+TEST_CASE("second-order gsph pair: the Riemann problem between the limited states at the midpoint",
+          "[unit][terms][gsph]") {
+  // Four particles 0.1 apart; each profile's differences 1 : 2 : 1, so the
+  // middle pair's particles have van Leer slopes 2 d_- d_+ / (d_- + d_+) =
+  // 4/3 of the unit difference, and their states at the midpoint, 0.05 away:
+  //   rho 1, 1.1, 1.3, 1.4:   left 1.1 + 0.05 (4/3),  right 1.3 - 0.05 (4/3)
+  //   v 0.5, 0.4, 0.2, 0.1:   left 0.4 - 0.05 (4/3),  right 0.2 + 0.05 (4/3)
+  //   p 1, 1.2, 1.6, 1.8:     left 1.2 + 0.1 (4/3),   right 1.6 - 0.1 (4/3)
+  const double rho[] = {1.0, 1.1, 1.3, 1.4}, v[] = {0.5, 0.4, 0.2, 0.1}, p[] = {1.0, 1.2, 1.6, 1.8};
+  std::vector<Particle> ps;
+  for (int k = 0; k < 4; ++k) ps.push_back({0.1 * k, v[k], 0.1, 0.1, rho[k], 1.0, p[k], 1.0, 1.0});
+  const Fluid f = make_fluid(ps);
+  const ParticleState s = make_state(f);
+  const GodunovForce<ExactStar, SecondOrder, false> term{{}, {kGammaGsph}};
+  const Pair pr = make_pair<KernelM4>(f, 1, 2);
+  PairForce out;
+  GodunovForce<ExactStar, SecondOrder, false>::Sum sum_i{}, sum_j{};
+  term.pair(pr, input_of(term, s, 1, f, 1), input_of(term, s, 2, f, 2), out, sum_i, sum_j);
+  const double third = 4.0 / 3.0;
+  const riemann::Solver exact({1.1 + 0.05 * third, 0.4 - 0.05 * third, 1.2 + 0.1 * third},
+                              {1.3 - 0.05 * third, 0.2 + 0.05 * third, 1.6 - 0.1 * third}, kGammaGsph);
+  const double p_star = exact.star().p_star, v_star = exact.star().v_star;
+  const Particle &a = ps[1], &b = ps[2];
+  const double force =
+      p_star * (m4_grad(a.x, b.x, a.h) / (a.rho * a.rho) + m4_grad(a.x, b.x, b.h) / (b.rho * b.rho));
+  CHECK(out.force == Approx(force).epsilon(1e-10));
+  CHECK(out.heat_i == Approx(force * (a.v - v_star)).epsilon(1e-10));
+  CHECK(out.heat_j == Approx(force * (v_star - b.v)).epsilon(1e-10));
+  // first order solves the particles' own states instead: a different p*
+  const GodunovForce<ExactStar, FirstOrder, false> first{{}, {kGammaGsph}};
+  PairForce own;
+  first.pair(pr, input_of(first, s, 1, f, 1), input_of(first, s, 2, f, 2), own, sum_i, sum_j);
+  CHECK(std::abs(own.force - out.force) > 1e-3 * out.force);
+}
