@@ -73,6 +73,64 @@ done
   echo "|---|---|---|---|---|---|---|"
   tail -n +2 "$tmp/sod-wp.csv" | awk -F, '{printf "| %s | %s | %s | %.3g | %.0f | %.3e | %s |\n", $1, $2, $3, $4, $5, $6, ($18 == "" ? "-" : sprintf("%.2f", $18))}'
 } >> "$tmp/report.md"
+# Godunov SPH (sph.force = gsph) against the standard force: Sod at three
+# resolutions with each solver and order, and the hard scenes at their n.
+gsph="sph.force=gsph,viscosity.form=none"
+gsph_variants=(--variant standard:sph.force=standard
+  --variant "gsph-exact-second:$gsph,sph.riemann=exact,sph.reconstruction=second"
+  --variant "gsph-exact-first:$gsph,sph.riemann=exact,sph.reconstruction=first"
+  --variant "gsph-hllc-second:$gsph,sph.riemann=hllc,sph.reconstruction=second"
+  --variant "gsph-hllc-first:$gsph,sph.riemann=hllc,sph.reconstruction=first"
+  --variant "gsph-exact-second-eta0.9:$gsph,sph.riemann=exact,sph.reconstruction=second,sph.eta=0.9")
+"$sphtube" sweep --scene sod --n 450,900,1800 "${gsph_variants[@]}" --jobs 1 --repeat 3 > "$tmp/sod-gsph.csv"
+{
+  echo
+  echo "## Godunov SPH: Sod"
+  echo
+  echo "\`sph.force = gsph\` (lib/include/sphtube/terms/godunov_force.hpp) with each Riemann solver"
+  echo "and reconstruction, against the standard force (sod's scheme), the rest of the scheme sod's"
+  echo "(M4, eta 1.1, courant 0.6); the last variant is gsph with eta 0.9. One run at a time, the"
+  echo "fastest of three (wall times depend on what else the cores run; compare schemes within one"
+  echo "table):"
+  echo
+  echo "    sphtube sweep --scene sod --n 450,900,1800 --jobs 1 --repeat 3 --variant standard:sph.force=standard \\"
+  echo "      --variant 'gsph-exact-second:$gsph,sph.riemann=exact,sph.reconstruction=second' ..."
+  echo
+  echo "| scheme | n | steps | wall s | ns per particle-step | L1 rho | L1 v | L1 p | L1 u | order rho |"
+  echo "|---|---|---|---|---|---|---|---|---|---|"
+  tail -n +2 "$tmp/sod-gsph.csv" | awk -F, '{printf "| %s | %s | %s | %.3g | %.0f | %.3e | %.3e | %.3e | %.3e | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, ($18 == "" ? "-" : sprintf("%.2f", $18))}'
+  echo
+  echo "Instructions per particle-step (valgrind --tool=cachegrind --cache-sim=no on \`sphtube -q run"
+  echo "--t-end T\` of Sod at n = 1800, the difference between T = 0.2 and T = 0.1 over the steps"
+  echo "between them times n; measured 2026-12-18, not rerun by this script): standard 1042, gsph"
+  echo "exact second 6692, exact first 6848, hllc second 1384, hllc first 1219. The exact solver's"
+  echo "Newton iteration (pow, log, expm1 per pass) is most of the cost; HLLC adds a third to the"
+  echo "standard scheme's instructions, but its divisions and square roots cost more time than that."
+  echo
+  echo "## Godunov SPH: the hard scenes"
+  echo
+  echo "Each hard built-in scene at its own n with gsph (second order), exact and HLLC star states,"
+  echo "against the scene's own scheme; \`tests/regression/test_gsph.cpp\` runs them at small n with"
+  echo "both solvers and orders and checks conservation."
+  echo
+  echo "| scene | n | scene's scheme L1 rho | gsph exact L1 rho | gsph hllc L1 rho | status |"
+  echo "|---|---|---|---|---|---|"
+  for scene in blast-wave leblanc noh vacuum vacuum-generation sjogreen peak toro-1 toro-2 toro-3 toro-4 toro-5 shu-osher; do
+    n=$("$sphtube" init --print-scene "$scene" | awk -F' *= *' '$1 == "n" {print $2}')
+    "$sphtube" sweep --scene "$scene" --n "$n" --variant scene --variant "gsph-exact:$gsph,sph.riemann=exact" \
+      --variant "gsph-hllc:$gsph,sph.riemann=hllc" |
+      awk -F, -v scene="$scene" -v n="$n" 'NR > 1 {l1[NR] = sprintf("%.3e", $6); st = st ($22 == "ok" ? "" : $1 ": " $22 " ")}
+        END {printf "| %s | %s | %s | %s | %s | %s |\n", scene, n, l1[2], l1[3], l1[4], (st == "" ? "ok" : st)}'
+  done
+  echo
+  echo "Measured 2026-12-18: with sod's kernel and eta, gsph's L1(rho) on Sod is 1.4-1.6 (second order)"
+  echo "and 1.9 to 2.6 (first order) times the standard force's, at order 0.92 (0.77) against 1.00; with"
+  echo "eta 0.9 (fewer neighbours, so less of the pair's dissipation) second order comes within 0.3% to"
+  echo "8% of it. HLLC gives the exact solver's L1 to 1-2% at a fifth of its time. On the hard scenes"
+  echo "gsph survives everywhere and wins where the standard scheme's viscosity heats a wall or a"
+  echo "collision (noh 3.0e-2 against 4.4e-2) and on shu-osher, and loses 1.07 to 2.2 times elsewhere"
+  echo "(vacuum, toro-2, vacuum-generation, blast-wave the most), each at the scene's own eta."
+} >> "$tmp/report.md"
 mv "$tmp/report.md" "$out/ACCURACY.md"
 mv "$tmp/sod-work-precision.png" "$out/sod-work-precision.png"
 echo "accuracy-report: wrote $out/ACCURACY.md and $out/sod-work-precision.png" >&2
