@@ -120,16 +120,22 @@ PluginCandidate try_load_plugin(const std::string& path) {
   return candidate;
 }
 
-std::vector<PluginCandidate> discover_plugins() {
-  std::vector<PluginCandidate> found;
+std::vector<std::string> plugin_files() {
+  std::vector<std::string> found;
   for (const auto& dir : plugin_search_path()) {
     std::error_code ec;
     std::vector<std::string> files;
     for (const auto& entry : fs::directory_iterator(dir, ec))
       if (entry.path().extension() == kPluginSuffix) files.push_back(entry.path().string());
     std::sort(files.begin(), files.end());
-    for (const auto& file : files) found.push_back(try_load_plugin(file));
+    found.insert(found.end(), files.begin(), files.end());
   }
+  return found;
+}
+
+std::vector<PluginCandidate> discover_plugins() {
+  std::vector<PluginCandidate> found;
+  for (const auto& file : plugin_files()) found.push_back(try_load_plugin(file));
   return found;
 }
 

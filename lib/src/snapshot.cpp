@@ -113,10 +113,19 @@ std::string extension_of(const std::string& path) {
 std::shared_ptr<const FormatPlugin> guess_format(const std::string& path, std::uint32_t capability,
                                                  const std::string& head) {
   const std::string extension = extension_of(path);
-  const auto candidates = discover_plugins();
-  for (const auto& c : candidates)
-    if (c.plugin && c.plugin->can(capability) && !extension.empty() && c.plugin->has_extension(extension))
-      return c.plugin;
+  // Loaded one by one, in search order, as far as the first that fits: a
+  // CSV on stdin loads no netCDF library (about 10 ms of every command).
+  const std::vector<std::string> files = plugin_files();
+  std::vector<PluginCandidate> loaded;
+  auto candidate = [&](std::size_t k) -> const PluginCandidate& {
+    while (loaded.size() <= k) loaded.push_back(try_load_plugin(files[loaded.size()]));
+    return loaded[k];
+  };
+  if (!extension.empty())
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      const PluginCandidate& c = candidate(k);
+      if (c.plugin && c.plugin->can(capability) && c.plugin->has_extension(extension)) return c.plugin;
+    }
   // The extension of a format the project ships names that format even when
   // its plugin is missing, so the error names the plugin and its package
   // instead of CSV being written into a .nc file.
@@ -125,10 +134,12 @@ std::shared_ptr<const FormatPlugin> guess_format(const std::string& path, std::u
   if (const auto it = kShippedExtensions.find(extension); it != kShippedExtensions.end())
     return load_format(it->second);
   if (!head.empty())
-    for (const auto& c : candidates)
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      const PluginCandidate& c = candidate(k);
       if (c.plugin && c.plugin->can(capability) &&
           c.plugin->api().probe(reinterpret_cast<const unsigned char*>(head.data()), head.size()))
         return c.plugin;
+    }
   return load_format(kDefaultFormat);
 }
 

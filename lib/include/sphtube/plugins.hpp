@@ -47,6 +47,8 @@ std::vector<std::string> plugin_search_path();
 
 // dlopen()s one file and checks its entry symbol and ABI.
 PluginCandidate try_load_plugin(const std::string& path);
+// Every NAME.so in the search path, in search order, not loaded.
+std::vector<std::string> plugin_files();
 // Every NAME.so in the search path, in search order (for `sphtube plugins`).
 std::vector<PluginCandidate> discover_plugins();
 // The first usable NAME.so on the search path; throws PluginError naming
