@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Speed and accuracy figures for the closing notes and docs: prints, never
 # asserts (these machines are noisy; the median of REPEAT runs is reported).
-#   scripts/bench.sh [sod-ladder|worksheet|throughput|all]
-#   env: NS="450 900 ..." (sod-ladder), REPEAT=3, THREADS=1 (run --threads), SPHTUBE=binary
+#   scripts/bench.sh [sod-ladder|worksheet|throughput|instructions|startup|io|threads|all]
+#   env: NS="450 900 ..." (sod-ladder), REPEAT=3, THREADS=1 (run --threads), SPHTUBE=binary,
+#        INSTR_N=1800 (instructions), IO_N=1000000 (io), THREADS_N=7200 (threads)
+# instructions needs valgrind; startup, io and threads GNU time (/usr/bin/time).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 sphtube=${SPHTUBE:-$top/build/bin/sphtube}
@@ -60,10 +62,90 @@ throughput() {
   echo "steps,$(meta steps "$tmp/out.csv")"
 }
 
+# Instructions per particle-step, counted by valgrind: the difference of
+# two runs to different end times cancels start-up and I/O, and a count
+# does not move with the machine's load.
+instructions() {
+  local n=${INSTR_N:-1800}
+  command -v valgrind > /dev/null || { echo "# instructions: valgrind is not installed"; return; }
+  echo "# Sod at N = $n, one thread: instructions of a run to t = 0.2 minus one to t = 0.1"
+  "$sphtube" -q init --scene sod -n "$n" > "$tmp/init.csv"
+  count() {
+    valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=/dev/null "$sphtube" -q run --t-end "$1" \
+      "$tmp/init.csv" -o "$tmp/out-$1.csv" 2>&1 | sed -n 's/.*I *refs: *//p' | tr -d ,
+  }
+  local i1 i2; i1=$(count 0.1); i2=$(count 0.2)
+  local s1 s2; s1=$(meta steps "$tmp/out-0.1.csv"); s2=$(meta steps "$tmp/out-0.2.csv")
+  echo "instructions,steps,instructions_per_particle_step"
+  echo "$((i2 - i1)),$((s2 - s1)),$(awk -v i=$((i2 - i1)) -v s=$((s2 - s1)) -v n="$n" 'BEGIN {printf "%.1f", i / (s * n)}')"
+}
+
+# cpu seconds and peak kB of a command, median of REPEAT runs: "cpu_s,peak_kb"
+cpu_and_peak() {
+  for _ in $(seq "$repeat"); do
+    /usr/bin/time -f "%U %S %M" -o "$tmp/time" "$@" > /dev/null 2>&1
+    awk '{printf "%.4f %d\n", $1 + $2, $3}' "$tmp/time"
+  done | sort -g | awk '{c[NR]=$1; m[NR]=$2} END {i = int((NR + 1) / 2); print c[i] "," m[i]}'
+}
+
+# cpu milliseconds per run of a command, from 50 runs in a row (GNU time
+# counts in 10 ms), median over REPEAT such batches.
+cpu_ms_each() {
+  for _ in $(seq "$repeat"); do
+    /usr/bin/time -f "%U %S" -o "$tmp/time" sh -c 'for k in $(seq 50); do "$@" > /dev/null 2>&1; done' sh "$@"
+    awk '{printf "%.2f\n", ($1 + $2) * 1000 / 50}' "$tmp/time"
+  done | median
+}
+
+startup() {
+  echo "# start-up: cpu ms of a command that does almost nothing (50 in a row), median of $repeat"
+  "$sphtube" -q init --scene sod -n 100 > "$tmp/small.csv"
+  echo "command,cpu_ms"
+  echo "--version,$(cpu_ms_each "$sphtube" --version)"
+  echo "run of 100 particles to t = 1e-3 from a CSV file,$(cpu_ms_each "$sphtube" -q run --t-end 1e-3 "$tmp/small.csv")"
+  echo "plugins (loads every plugin),$(cpu_ms_each "$sphtube" plugins)"
+}
+
+io() {
+  local n=${IO_N:-1000000}
+  echo "# CSV I/O at N = $n, median of $repeat runs (cpu includes init's density solve)"
+  "$sphtube" -q init --scene sod -n "$n" -o "$tmp/big.csv"
+  echo "command,cpu_s,peak_kb,bytes_per_particle"
+  local line
+  for what in init convert compare; do
+    case $what in
+      init) line=$(cpu_and_peak "$sphtube" -q init --scene sod -n "$n" -o "$tmp/big2.csv") ;;
+      convert) line=$(cpu_and_peak "$sphtube" -q convert "$tmp/big.csv" -o "$tmp/big2.csv") ;;
+      compare) line=$(cpu_and_peak "$sphtube" -q compare "$tmp/big.csv") ;;
+    esac
+    echo "$what,$line,$(awk -v kb="${line#*,}" -v n="$n" 'BEGIN {printf "%.0f", kb * 1024 / n}')"
+  done
+}
+
+threads() {
+  local n=${THREADS_N:-7200}
+  echo "# Sod at N = $n to t = 0.2: wall seconds by --threads, median of $repeat runs (interleaved)"
+  "$sphtube" -q init --scene sod -n "$n" > "$tmp/init.csv"
+  for _ in $(seq "$repeat"); do
+    for k in 1 2; do
+      /usr/bin/time -f "$k %e" -a -o "$tmp/walls" "$sphtube" -q run "$tmp/init.csv" --threads "$k" > /dev/null
+    done
+  done
+  local w1 w2
+  w1=$(awk '$1 == 1 {print $2}' "$tmp/walls" | median); w2=$(awk '$1 == 2 {print $2}' "$tmp/walls" | median)
+  echo "threads,wall_s,speed_up"
+  echo "1,$w1,1"
+  echo "2,$w2,$(awk -v a="$w1" -v b="$w2" 'BEGIN {printf "%.2f", a / b}')"
+}
+
 case "${1:-all}" in
   sod-ladder) sod_ladder ;;
   worksheet) worksheet ;;
   throughput) throughput ;;
-  all) sod_ladder; echo; worksheet; echo; throughput ;;
-  *) echo "usage: $0 [sod-ladder|worksheet|throughput|all]" >&2; exit 2 ;;
+  instructions) instructions ;;
+  startup) startup ;;
+  io) io ;;
+  threads) threads ;;
+  all) sod_ladder; echo; worksheet; echo; throughput; echo; instructions; echo; startup; echo; io; echo; threads ;;
+  *) echo "usage: $0 [sod-ladder|worksheet|throughput|instructions|startup|io|threads|all]" >&2; exit 2 ;;
 esac
