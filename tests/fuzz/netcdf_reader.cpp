@@ -79,8 +79,9 @@ bool numeric(int file, int var) {
 }
 
 // One edit; a call the library refuses leaves the file as it was. No edit
-// defines a variable or renames a dimension: libnetcdf 4.9.0 then crashes
-// in a later nc_put_var1_double (NC4_put_vars) of its own.
+// defines a variable, renames a dimension or renames a variable to or from
+// a dimension's name: libnetcdf 4.9.0 then crashes in a later
+// nc_put_var1_double (NC4_put_vars) of its own.
 void edit(int file, Bytes& in) {
   enum Op { kText, kNumber, kDelete, kValue, kStep, kInfo, kRename, kOps };
   const std::size_t at[] = {in.byte() % kTimes, in.byte() % kParticles};
@@ -121,8 +122,16 @@ void edit(int file, Bytes& in) {
       break;
     }
     case kRename: {
-      const int var = variable(file, in.pick(kVariables));
-      nc_rename_var(file, var, in.pick(kVariables));
+      const char* from = in.pick(kVariables);
+      const char* to = in.pick(kVariables);
+      // Renaming a variable to or from a dimension's name (the coordinate
+      // variable "time") is a known crash and corruption of libnetcdf's
+      // netCDF-4 renames (Unidata/netcdf-c issues 597 and 2070), seen here
+      // as a SEGV in NC4_put_vars some inputs later (2026-12-18, after
+      // 8521 inputs); it tests libnetcdf, not the plugin.
+      int dim = -1;
+      if (nc_inq_dimid(file, from, &dim) == NC_NOERR || nc_inq_dimid(file, to, &dim) == NC_NOERR) break;
+      nc_rename_var(file, variable(file, from), to);
       break;
     }
     default:
