@@ -85,7 +85,12 @@ PluginCandidate try_load_plugin(const std::string& path) {
     return candidate;
   }
   const std::lock_guard lock(dl_mutex());
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // RTLD_NODELETE: a plugin, once loaded, stays mapped until exit. Loaded
+  // and let go (tried for a format and not chosen), libnetcdf and libhdf5
+  // left their thread-local storage behind, and GCC 12's LeakSanitizer
+  // crashed on it at exit ("Tracer caught signal 11" after "DTLS"; run
+  // a.csv -o b.nc under ASan, 2026-12-18).
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
   if (!handle) {
     candidate.problem = dl_error_text();
     return candidate;
