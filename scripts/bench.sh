@@ -108,12 +108,15 @@ startup() {
 
 io() {
   local n=${IO_N:-1000000}
-  echo "# CSV I/O at N = $n, median of $repeat runs (cpu includes init's density solve)"
+  echo "# CSV and netCDF I/O at N = $n, median of $repeat runs (cpu includes init's density solve)"
   "$sphtube" -q init --scene sod -n "$n" -o "$tmp/big.csv"
+  "$sphtube" -q convert "$tmp/big.csv" -o "$tmp/big.nc"
   echo "command,cpu_s,peak_kb,bytes_per_particle"
-  local line convert_cpu compare_cpu
-  for what in init convert compare compare-stdin; do
+  local line convert_cpu compare_cpu to_netcdf_cpu
+  for what in init convert compare compare-stdin to-netcdf compare-netcdf; do
     case $what in
+      to-netcdf) line=$(cpu_and_peak "$sphtube" -q convert "$tmp/big.csv" -o "$tmp/big2.nc"); to_netcdf_cpu=${line%%,*} ;;
+      compare-netcdf) line=$(cpu_and_peak "$sphtube" -q compare "$tmp/big.nc") ;;
       init) line=$(cpu_and_peak "$sphtube" -q init --scene sod -n "$n" -o "$tmp/big2.csv") ;;
       convert) line=$(cpu_and_peak "$sphtube" -q convert "$tmp/big.csv" -o "$tmp/big2.csv"); convert_cpu=${line%%,*} ;;
       compare) line=$(cpu_and_peak "$sphtube" -q compare "$tmp/big.csv"); compare_cpu=${line%%,*} ;;
@@ -123,6 +126,8 @@ io() {
   done
   # compare is a read and little else; convert is the same read and a write.
   echo "write (convert minus compare),$(awk -v a="$convert_cpu" -v b="$compare_cpu" 'BEGIN {printf "%.4f", a - b}'),,"
+  # to-netcdf is the CSV read and a netCDF write; compare-netcdf a netCDF read.
+  echo "netCDF write (to-netcdf minus compare),$(awk -v a="$to_netcdf_cpu" -v b="$compare_cpu" 'BEGIN {printf "%.4f", a - b}'),,"
 }
 
 threads() {

@@ -41,7 +41,7 @@ namespace sphtube {
 struct Fluid {
   GhostLayer layer;
   std::vector<double> v, m, h, inv_h, rho, u, p, cs, omega, reach;
-  // The pressure-energy force's grad-h term g (pressure_energy_force.hpp);
+  // The pressure-energy force's grad-h term G (pressure_energy_force.hpp);
   // empty for every other force. p is then its smoothed pressure.
   std::vector<double> p_grad_h;
   std::size_t size() const noexcept { return layer.x.size(); }
