@@ -322,9 +322,10 @@ On Sod the pressure-energy blip is 1.5% of p* at every n (it is made at the star
 smooths the initial jump in p), the u spike 5.5%, and L1(rho) 11% above the standard force's;
 with the conductivity the blip shrinks with n (0.8% to 0.3%) and the u spike is 0, at 32% more
 L1(rho). Sod's scheme stays the standard force (its L1 is lower). Cost (valgrind
---tool=cachegrind --cache-sim=no, Sod at n = 1800, T = 0.2 minus T = 0.1, as above): 1508
-instructions per particle-step against the standard force's 965, for three neighbour sums per
-particle instead of about one and a third (h by number, the mass density at that h, Pbar).
+--tool=cachegrind --cache-sim=no, Sod at n = 1800, T = 0.2 minus T = 0.1, as above): 1351
+instructions per particle-step (1508 while the mass density at the number density's h was a
+sum of its own) against the standard force's 966, for two neighbour scans per particle instead
+of about one (h by number with the mass density in the same scan, then Pbar).
 The scheme choice below takes it for lax and stationary-contact.
 TEXT
 } >> "$tmp/report.md"

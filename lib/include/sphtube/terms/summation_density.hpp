@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 #include <utility>
@@ -17,25 +18,36 @@
 namespace sphtube {
 
 // sum_j w_j W(|x_kj|, h) and sum_j w_j dW/dh over the extended arrays, self
-// term included, for the weights w_j = weight(j): the masses for the
-// density, m_j u_j for the pressure-energy sum (pressure_energy_force.hpp).
-// With W = sigma/h f(q) and dW/dh = -sigma/h^2 (f + q f'), the sums are
-// taken over f and f + q f' and scaled once.
-template <class Kernel, class Weight>
-[[gnu::always_inline]] inline std::pair<double, double> kernel_sum(const Fluid& f, std::size_t k, double h,
-                                                                  Weight weight) {
+// term included, for the weights w_j = weight(j) of each weight function
+// given (one scan of the neighbours for all): the masses for the density,
+// 1 for the number density, m_j u_j for the pressure-energy sum
+// (pressure_energy_force.hpp). With W = sigma/h f(q) and
+// dW/dh = -sigma/h^2 (f + q f'), the sums are taken over f and f + q f' and
+// scaled once.
+template <class Kernel, class... Weights>
+[[gnu::always_inline]] inline std::array<std::pair<double, double>, sizeof...(Weights)> kernel_sums(
+    const Fluid& f, std::size_t k, double h, Weights... weights) {
+  constexpr std::size_t kCount = sizeof...(Weights);
   const double inv_h = 1.0 / h;
-  double sum_f = weight(k) * Kernel::f(0.0);
-  double sum_g = sum_f;  // f(0) + 0 f'(0)
+  std::array<double, kCount> sum_f{weights(k) * Kernel::f(0.0)...};
+  std::array<double, kCount> sum_g = sum_f;  // f(0) + 0 f'(0)
   for_each_neighbour(std::span<const double>(f.layer.x), k, Kernel::kSupport * h, [&](std::size_t j, double r) {
     const double q = r * inv_h;
     const double w = Kernel::f(q);
-    const double w_j = weight(j);
-    sum_f += w_j * w;
-    sum_g += w_j * (w + q * Kernel::df(q));
+    const double g = w + q * Kernel::df(q);
+    std::size_t c = 0;
+    ((sum_f[c] += weights(j) * w, sum_g[c] += weights(j) * g, ++c), ...);
   });
   const double scale = Kernel::kSigma * inv_h;
-  return {scale * sum_f, -scale * inv_h * sum_g};
+  std::array<std::pair<double, double>, kCount> out;
+  for (std::size_t c = 0; c < kCount; ++c) out[c] = {scale * sum_f[c], -scale * inv_h * sum_g[c]};
+  return out;
+}
+
+template <class Kernel, class Weight>
+[[gnu::always_inline]] inline std::pair<double, double> kernel_sum(const Fluid& f, std::size_t k, double h,
+                                                                  Weight weight) {
+  return kernel_sums<Kernel>(f, k, h, weight)[0];
 }
 
 // rho and drho/dh: the sum with the masses.
@@ -73,52 +85,61 @@ struct FixedSmoothing {
 template <class Kernel, bool kByNumber = false>
 struct AdaptiveSmoothing {
   static constexpr bool kAdaptive = true;
-  // In practice it converges in 2 to 4 iterations from the predicted h.
+  // From the predicted h nearly every particle needs one sum (1.02 per
+  // particle-step on Sod, n = 1800); a shock takes two or three.
   static constexpr int kMaxNewtonIterations = 60;
   double eta;
   double linear_tolerance;  // sqrt of the scene's h tolerance: see below
 
   [[gnu::flatten]] DensityResult solve(const Fluid& f, std::size_t k, double h, double m) const {
-    if constexpr (kByNumber)
-      return solve(f, k, h, 1.0, [](std::size_t) { return 1.0; });
-    else
-      return solve(f, k, h, m, [&f](std::size_t j) { return f.m[j]; });
-  }
-
-  // Solve y_sum(h) = eta w / h for the weights w_j = weight(j), w = the
-  // particle's own (its mass, or 1): F(h) = y_sum - eta w / h,
-  // F'(h) = sum_j w_j dW/dh + eta w / h^2. (flatten: the kernel and the
-  // neighbour scan inlined into the iteration.)
-  template <class Weight>
-  [[gnu::always_inline]] DensityResult solve(const Fluid& f, std::size_t k, double h, double m, Weight weight) const {
+    auto mass = [&f](std::size_t j) { return f.m[j]; };
     for (int it = 0; it < kMaxNewtonIterations; ++it) {
-      const auto [rho_sum, drho_dh] = kernel_sum<Kernel>(f, k, h, weight);
-      const double rho_h = eta * m / h;
-      const double residual = rho_sum - rho_h;
-      const double slope = drho_dh + rho_h / h;
-      // residual < 0: h too small (the self term alone is below eta m / h);
-      // > 0: too large. Where the residual is not increasing, Newton's step
-      // points nowhere useful: step the factor the sign asks for.
-      double h_new = slope > 0.0 ? h - residual / slope : (residual > 0.0 ? h / kMaxHChange : h * kMaxHChange);
-      h_new = std::clamp(h_new, h / kMaxHChange, h * kMaxHChange);
+      // By number: the number density's sums and, in the same scan, the
+      // mass density's at the same h.
+      const auto sums = [&] {
+        if constexpr (kByNumber)
+          return kernel_sums<Kernel>(f, k, h, [](std::size_t) { return 1.0; }, mass);
+        else
+          return kernel_sums<Kernel>(f, k, h, mass);
+      }();
+      const auto [y_sum, dy_dh] = sums[0];
+      const double h_new = newton_step(h, kByNumber ? 1.0 : m, y_sum, dy_dh);
       const double dh = h_new - h;
       // Newton's error after the step is of order (dh / h)^2: once that is
       // below the tolerance, take h_new with rho_sum(h_new) to first order,
       // rho_sum + drho/dh dh, instead of summing again.
       if (std::abs(dh) < linear_tolerance * h) {
-        const double rho = rho_sum + drho_dh * dh;
         // Omega = 1 - (dh/drho) sum m dW/dh with dh/drho = -h / rho
         // (n, sum dW/dh and dh/dn = -h / n by number)
-        const double omega = 1.0 + h_new / rho * drho_dh;
-        if constexpr (!kByNumber) return {h_new, rho, omega, omega > 0.0};
-        // the mass density at the same h, to the same first order
-        const auto [mass_sum, dmass_dh] = density_sum<Kernel>(f, k, h);
-        return {h_new, mass_sum + dmass_dh * dh, omega, omega > 0.0};
+        const double y = y_sum + dy_dh * dh;
+        const double omega = 1.0 + h_new / y * dy_dh;
+        if constexpr (kByNumber) {
+          // the mass density at the same h, to the same first order
+          const auto [mass_sum, dmass_dh] = sums[1];
+          return {h_new, mass_sum + dmass_dh * dh, omega, omega > 0.0};
+        } else {
+          return {h_new, y, omega, omega > 0.0};
+        }
       }
       h = h_new;
     }
     return {h, 0.0, 0.0, false};
   }
+
+  // The Newton step of y_sum(h) = eta w / h, w the particle's own weight
+  // (its mass, or 1 by number): F(h) = y_sum - eta w / h,
+  // F'(h) = sum_j w_j dW/dh + eta w / h^2.
+  double newton_step(double h, double w, double y_sum, double dy_dh) const noexcept {
+    const double y_h = eta * w / h;
+    const double residual = y_sum - y_h;
+    const double slope = dy_dh + y_h / h;
+    // residual < 0: h too small (the self term alone is below eta w / h);
+    // > 0: too large. Where the residual is not increasing, Newton's step
+    // points nowhere useful: step the factor the sign asks for.
+    const double h_new = slope > 0.0 ? h - residual / slope : (residual > 0.0 ? h / kMaxHChange : h * kMaxHChange);
+    return std::clamp(h_new, h / kMaxHChange, h * kMaxHChange);
+  }
+
   // The start of the next solve, h + dt dh/dt, kept within a Newton step.
   static double predict(double h, double dt, double dh_dt) noexcept {
     return std::clamp(h + dt * dh_dt, h / kMaxHChange, h * kMaxHChange);
