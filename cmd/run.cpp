@@ -123,13 +123,14 @@ class Checkpoint {
   Checkpoint(std::string path, double interval, double t_start)
       : path_(std::move(path)), interval_(interval), t_start_(t_start), next_(t_start + interval) {}
   bool due(double t) const { return t >= next_; }
-  void write(const Snapshot& snapshot, const WriteOptions& options) {
+  void write(const Snapshot& header, const ParticleState& particles, const LastPass& last,
+             const WriteOptions& options) {
     auto writer = open_snapshot_writer(path_, options);
-    writer->write(snapshot);
+    writer->write(header, particles, last);
     writer->commit();
     // The next multiple of the interval after this time, computed afresh so
     // that no sum of small intervals stalls on a large time.
-    next_ = t_start_ + (std::floor((snapshot.time - t_start_) / interval_) + 1.0) * interval_;
+    next_ = t_start_ + (std::floor((header.time - t_start_) / interval_) + 1.0) * interval_;
   }
   void remove() const { std::remove(path_.c_str()); }
 
@@ -296,20 +297,21 @@ int cmd_run(const Context& ctx, const Args& args) {
 
   const StopOnSignals stop_on_signals;
   auto writer = open_snapshot_writer(output, write_options(vm));
-  auto sim = make_simulation(snapshot.scene, snapshot.particles, snapshot.time, snapshot.step, threads,
-                             std::exchange(snapshot.last_pass, {}));
-  const auto start = std::chrono::steady_clock::now();
   const long first_step = snapshot.step;
   const std::size_t n = snapshot.particles.size();
   // Mass, momentum and energy depend only on m, v and u, which the density
   // pass does not change: the input's totals are the run's initial totals.
   const Totals initial = totals_of(snapshot.particles);
+  // The particles and the last pass move into the simulation: from here on
+  // `snapshot` is the outputs' metadata, and each output is written from the
+  // simulation's own arrays (no copy of the state per particle).
+  auto sim = make_simulation(snapshot.scene, std::exchange(snapshot.particles, {}), snapshot.time, snapshot.step,
+                             threads, std::exchange(snapshot.last_pass, {}));
+  const auto start = std::chrono::steady_clock::now();
   const bool timing = !vm.count("no-timing");
-  auto snapshot_of = [&](const ParticleState& state, const LastPass& last, double time, long step,
-                         const char* status) {
+  // The metadata of an output of `state`: the input's and the run's figures.
+  auto header_of = [&](const ParticleState& state, double time, long step, const char* status) {
     Snapshot out = snapshot;
-    out.particles = state;
-    out.last_pass = last;
     out.time = time;
     out.step = step;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -333,16 +335,23 @@ int cmd_run(const Context& ctx, const Args& args) {
     out.set_info("mass_drift", format_double((now.mass - initial.mass) / initial.mass));
     return out;
   };
-  // The simulation's state now, with its last pass.
-  auto current = [&](const char* status) {
+  auto emit = [&](const Snapshot& header, const ParticleState& state, const LastPass& last) {
+    writer->write(header, state, last);
+    ctx.log->debug("wrote the snapshot at t = {}, step {} ({})", format_double(header.time), header.step,
+                   header.info_value("status").value_or(""));
+  };
+  // The simulation's state now, with its last pass, to the output or to
+  // the checkpoint.
+  auto emit_current = [&](const char* status) {
     LastPass last;
     sim->save_last_pass(last);
-    return snapshot_of(sim->state(), last, sim->time(), sim->step_count(), status);
+    emit(header_of(sim->state(), sim->time(), sim->step_count(), status), sim->state(), last);
   };
-  auto emit = [&](const Snapshot& out) {
-    writer->write(out);
-    ctx.log->debug("wrote the snapshot at t = {}, step {} ({})", format_double(out.time), out.step,
-                   out.info_value("status").value_or(""));
+  auto checkpoint_current = [&] {
+    LastPass last;
+    sim->save_last_pass(last);
+    checkpoint->write(header_of(sim->state(), sim->time(), sim->step_count(), "checkpoint"), sim->state(), last,
+                      write_options(vm));
   };
   // The output is whole once committed: the checkpoint has done its job.
   auto commit = [&] {
@@ -369,22 +378,22 @@ int cmd_run(const Context& ctx, const Args& args) {
   RunOptions opts;
   opts.t_end = t_end;
   opts.every = every;
-  opts.on_output = [&](const ParticleState&, double, long) { emit(current("ok")); };
+  opts.on_output = [&](const ParticleState&, double, long) { emit_current("ok"); };
   opts.on_step = [&](double t, long step) {
     bar.update(t, step);
     log_totals();
-    if (checkpoint && checkpoint->due(t)) checkpoint->write(current("checkpoint"), write_options(vm));
+    if (checkpoint && checkpoint->due(t)) checkpoint_current();
   };
   opts.on_failure = [&](const ParticleState& s, const LastPass& last, double t, long step) {
     bar.finish();
-    emit(snapshot_of(s, last, t, step, "failed"));
+    emit(header_of(s, t, step, "failed"), s, last);
     commit();
   };
   opts.stop_requested = [] { return stop_signal != 0; };
   const RunReport report = run(*sim, opts);
   bar.finish();
   if (report.interrupted) {
-    emit(current("interrupted"));
+    emit_current("interrupted");
     commit();
     ctx.log->warn("stopped by SIG{} at t = {}, step {}: wrote the last completed step with status = interrupted",
                   sigabbrev_np(stop_signal), format_double(sim->time()), sim->step_count());

@@ -16,20 +16,21 @@ void build_ghost_layer(std::span<const double> x, const BoundaryEnd& left, const
   std::reverse(left_ghosts.begin(), left_ghosts.end());
 
   const std::size_t total = left_ghosts.size() + n + right_ghosts.size();
-  out.x.resize(total);
-  out.source.resize(total);
-  out.v_sign.resize(total);
+  resize_extended(out.x, total);
+  out.ghost_sources.resize(left_ghosts.size() + right_ghosts.size());
+  out.left_v_sign = left.ghost_v_sign();
+  out.right_v_sign = right.ghost_v_sign();
   out.first_real = left_ghosts.size();
   out.n_real = n;
-  std::size_t k = 0;
-  auto add = [&](std::size_t source, double position, double v_sign) {
-    out.x[k] = position;
-    out.source[k] = source;
-    out.v_sign[k++] = v_sign;
+  std::size_t k = 0, g = 0;
+  auto add_ghost = [&](const Ghost& ghost) {
+    out.x[k++] = ghost.x;
+    out.ghost_sources[g++] = ghost.source;
   };
-  for (const Ghost& g : left_ghosts) add(g.source, g.x, left.ghost_v_sign());
-  for (std::size_t i = 0; i < n; ++i) add(i, x[i], 1.0);
-  for (const Ghost& g : right_ghosts) add(g.source, g.x, right.ghost_v_sign());
+  for (const Ghost& ghost : left_ghosts) add_ghost(ghost);
+  std::copy(x.begin(), x.end(), out.x.begin() + static_cast<std::ptrdiff_t>(k));
+  k += n;
+  for (const Ghost& ghost : right_ghosts) add_ghost(ghost);
 }
 
 void build_ghost_layer(std::span<const double> x, Boundary left, Boundary right, double xmin, double xmax,

@@ -90,10 +90,9 @@ auto field_arrays(State& p) {
 
 // The arrays of restart_columns(), in that order: each written where it
 // holds a value per particle.
-template <class S>
-auto restart_arrays(S& s) {
-  return std::array{&s.particles.alpha, &s.last_pass.rates.dv_dt, &s.last_pass.rates.du_dt, &s.last_pass.rates.dh_dt,
-                    &s.last_pass.div_v};
+template <class State, class Last>
+auto restart_arrays(State& particles, Last& last) {
+  return std::array{&particles.alpha, &last.rates.dv_dt, &last.rates.du_dt, &last.rates.dh_dt, &last.div_v};
 }
 
 unsigned field_flags(const std::string& name) {
@@ -160,7 +159,8 @@ class PluginWriter final : public SnapshotWriter {
   ~PluginWriter() override {
     if (writer_) plugin_->api().close_writer(writer_);
   }
-  void write(const Snapshot& s) override {
+  using SnapshotWriter::write;
+  void write(const Snapshot& s, const ParticleState& particles, const LastPass& last_pass) override {
     // The strings the C view points into live until the call returns.
     std::vector<std::pair<std::string, std::string>> text;
     std::vector<int> kinds;
@@ -173,22 +173,22 @@ class PluginWriter final : public SnapshotWriter {
     for (const auto& [key, value] : s.scene.entries()) add(SPHTUBE_META_SCENE, key, value);
     add(SPHTUBE_META_TIME, "time", format_double(s.time));
     add(SPHTUBE_META_STEP, "step", std::to_string(s.step));
-    add(SPHTUBE_META_PARTICLES, "particles", std::to_string(s.particles.size()));
+    add(SPHTUBE_META_PARTICLES, "particles", std::to_string(particles.size()));
     for (const auto& [key, value] : s.info) add(SPHTUBE_META_INFO, key, value);
-    if (!s.last_pass.empty()) {
-      add(SPHTUBE_META_INFO, kDtAllowed, format_double(s.last_pass.dt_allowed));
-      add(SPHTUBE_META_INFO, kBoundaryForce, format_double(s.last_pass.boundary_force));
+    if (!last_pass.empty()) {
+      add(SPHTUBE_META_INFO, kDtAllowed, format_double(last_pass.dt_allowed));
+      add(SPHTUBE_META_INFO, kBoundaryForce, format_double(last_pass.boundary_force));
     }
     std::vector<sphtube_meta> meta;
     for (std::size_t k = 0; k < text.size(); ++k)
       meta.push_back({text[k].first.c_str(), text[k].second.c_str(), kinds[k], 0});
     std::vector<sphtube_field> fields;
-    const auto arrays = field_arrays(s.particles);
+    const auto arrays = field_arrays(particles);
     for (std::size_t c = 0; c < arrays.size(); ++c)
       fields.push_back({snapshot_columns()[c].c_str(), arrays[c]->data()});
-    const auto extra = restart_arrays(s);
+    const auto extra = restart_arrays(particles, last_pass);
     for (std::size_t c = 0; c < extra.size(); ++c)
-      if (extra[c]->size() == s.particles.size()) fields.push_back({restart_columns()[c].c_str(), extra[c]->data()});
+      if (extra[c]->size() == particles.size()) fields.push_back({restart_columns()[c].c_str(), extra[c]->data()});
     if (!chosen_.empty()) {
       std::vector<sphtube_field> picked;
       for (const auto& name : chosen_)
@@ -196,7 +196,7 @@ class PluginWriter final : public SnapshotWriter {
           if (name == field.name) picked.push_back(field);
       fields.swap(picked);
     }
-    const sphtube_snapshot view{"", 0, meta.data(), meta.size(), s.particles.size(), fields.data(), fields.size()};
+    const sphtube_snapshot view{"", 0, meta.data(), meta.size(), particles.size(), fields.data(), fields.size()};
     char error[kErrorSize] = "";
     check(*plugin_, plugin_->api().write(writer_, &view, error, sizeof error), error);
   }
@@ -308,7 +308,7 @@ class PluginReader final : public SnapshotReader {
       if (!values) throw Error("the " + plugin_->name() + " plugin returned no values for '" + columns[c] + "'");
       arrays[c]->assign(values, values + view.n_particles);
     }
-    const auto extra_arrays = restart_arrays(s);
+    const auto extra_arrays = restart_arrays(s.particles, s.last_pass);
     for (std::size_t c = 0; c < extra.size(); ++c)
       if (const double* values = field(columns.size() + c, extra[c]))
         extra_arrays[c]->assign(values, values + view.n_particles);

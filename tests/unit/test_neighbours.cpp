@@ -95,14 +95,14 @@ TEST_CASE("periodic ghosts give the minimum-image pairs", "[neighbours]") {
     GhostLayer layer;
     build_ghost_layer(x, Boundary::kPeriodic, Boundary::kPeriodic, xmin, xmax, r_max, layer);
     std::vector<double> ext_reach(layer.x.size());
-    for (std::size_t k = 0; k < layer.x.size(); ++k) ext_reach[k] = r[layer.source[k]];
+    for (std::size_t k = 0; k < layer.x.size(); ++k) ext_reach[k] = r[layer.source(k)];
     REQUIRE(std::is_sorted(layer.x.begin(), layer.x.end()));
     // Pairs touching a real particle, mapped back to real indices.
     PairSet found;
     std::size_t cross = 0;
     for_each_pair(std::span<const double>(layer.x), std::span<const double>(ext_reach), [&](std::size_t a, std::size_t b) {
       if (layer.is_ghost(a) && layer.is_ghost(b)) return;
-      const auto i = layer.source[a], j = layer.source[b];
+      const auto i = layer.source(a), j = layer.source(b);
       if (layer.is_ghost(a) || layer.is_ghost(b)) ++cross;
       found.insert({std::min(i, j), std::max(i, j)});
     });
@@ -126,11 +126,26 @@ TEST_CASE("wall ghosts mirror the particles next to each wall", "[neighbours]") 
   REQUIRE(layer.x.size() == x.size() + 4);
   CHECK(layer.x[0] == Approx(-0.15));
   CHECK(layer.x[1] == Approx(-0.05));
-  CHECK(layer.source[0] == 1);
-  CHECK(layer.v_sign[0] == -1.0);
+  CHECK(layer.source(0) == 1);
+  CHECK(layer.v_sign(0) == -1.0);
+  CHECK(layer.source(2) == 0);
+  CHECK(layer.v_sign(2) == 1.0);
   CHECK(layer.x.back() == Approx(1.15));
-  CHECK(layer.source.back() == 5);
+  CHECK(layer.source(layer.x.size() - 1) == 5);
+  CHECK(layer.v_sign(layer.x.size() - 1) == -1.0);
   GhostLayer frozen;
   build_ghost_layer(x, Boundary::kFrozen, Boundary::kFrozen, 0.0, 1.0, 0.2, frozen);
   CHECK(frozen.x.size() == x.size());
+}
+
+TEST_CASE("an extended array that grows by a few ghosts at a time stays near its size", "[neighbours]") {
+  // std::vector's own resize doubles the capacity when it grows past it:
+  // 2x the memory of every ghost-padded array (issue 10).
+  const std::size_t n = 100000;
+  std::vector<double> a;
+  for (std::size_t k = 0; k <= 1000; k += 7) {
+    resize_extended(a, n + k);
+    REQUIRE(a.size() == n + k);
+    CHECK(a.capacity() <= (n + k) + (n + k) / 256 + 64);
+  }
 }

@@ -65,8 +65,6 @@ Fluid make_fluid(const std::vector<Particle>& ps) {
   for (std::size_t k = 0; k < ps.size(); ++k) {
     const Particle& q = ps[k];
     f.layer.x.push_back(q.x);
-    f.layer.source.push_back(k);
-    f.layer.v_sign.push_back(1.0);
     f.v.push_back(q.v);
     f.m.push_back(q.m);
     f.h.push_back(q.h);

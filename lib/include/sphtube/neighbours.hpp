@@ -53,16 +53,43 @@ void for_each_neighbour(std::span<const double> x, std::size_t k, double radius,
   }
 }
 
+// Resizes an array of the extended particles to n. The ghost count moves by
+// a few from step to step, and std::vector's own growth would then double
+// the capacity of every such array (it did: 160 B per particle for the
+// fluid's ten arrays, issue 10); a reallocation here leaves a slack of
+// 1/256 instead. The old values are not kept: every caller writes them all.
+template <class T>
+void resize_extended(std::vector<T>& a, std::size_t n) {
+  if (a.capacity() < n) {
+    a.clear();
+    a.reserve(n + n / 256 + 64);
+  }
+  a.resize(n);
+}
+
 // Ghost particles for walls (mirror images, velocity reversed) and periodic
 // ends (images across the domain), and the extended sorted position array:
 // left ghosts, the n real particles, right ghosts.
+// Only the ghosts store their source: a real particle's is its own index,
+// and an end's ghosts share one velocity sign (8 + 8 B per particle less
+// than arrays of both for every extended particle, issue 10).
 struct GhostLayer {
-  std::vector<double> x;            // extended positions, sorted
-  std::vector<std::size_t> source;  // real index behind each extended entry
-  std::vector<double> v_sign;       // -1 for a wall's mirror image, else +1
+  std::vector<double> x;                   // extended positions, sorted
+  std::vector<std::size_t> ghost_sources;  // the real index behind each ghost: left ghosts, then right
+  double left_v_sign = 1.0, right_v_sign = 1.0;  // -1 for a wall's mirror images, else +1
   std::size_t first_real = 0;
   std::size_t n_real = 0;
   bool is_ghost(std::size_t k) const noexcept { return k < first_real || k >= first_real + n_real; }
+  // The real index behind extended particle k.
+  std::size_t source(std::size_t k) const noexcept {
+    if (k < first_real) return ghost_sources[k];
+    if (k < first_real + n_real) return k - first_real;
+    return ghost_sources[k - n_real];
+  }
+  // The sign of v_source that extended particle k carries.
+  double v_sign(std::size_t k) const noexcept {
+    return k < first_real ? left_v_sign : k < first_real + n_real ? 1.0 : right_v_sign;
+  }
 };
 
 class BoundaryEnd;

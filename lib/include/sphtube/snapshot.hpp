@@ -46,7 +46,11 @@ struct Snapshot {
 class SnapshotWriter {
  public:
   virtual ~SnapshotWriter() = default;
-  virtual void write(const Snapshot& snapshot) = 0;
+  void write(const Snapshot& snapshot) { write(snapshot, snapshot.particles, snapshot.last_pass); }
+  // The metadata of `header` (its own particles and last pass unread) with
+  // particles and a last pass held elsewhere: a running simulation's state
+  // is written where it lies, with no copy of it.
+  virtual void write(const Snapshot& header, const ParticleState& particles, const LastPass& last_pass) = 0;
   // Finish the output: flush, and for files rename the temporary into place.
   // A writer destroyed without commit() removes its temporary file.
   virtual void commit() = 0;

@@ -60,7 +60,7 @@ class ForcePass {
 template <class T, bool = std::is_empty_v<T>>
 struct Column {
   std::vector<T> data;
-  void resize(std::size_t n) { data.resize(n); }
+  void resize(std::size_t n) { resize_extended(data, n); }
   T& operator[](std::size_t k) noexcept { return data[k]; }
   const T& operator[](std::size_t k) const noexcept { return data[k]; }
 };
@@ -127,7 +127,7 @@ class ForcePassOf final : public ForcePass {
     (std::get<I>(inputs_).resize(n), ...);
     (std::get<I>(sums_).resize(n), ...);
     threads_.parallel_for(0, n, [&](std::size_t k) __attribute__((always_inline)) {
-      const std::size_t i = f.layer.source[k];
+      const std::size_t i = f.layer.source(k);
       ((std::get<I>(inputs_)[k] = input_of(std::get<I>(terms_), s, i, f, k)), ...);
       ((std::get<I>(sums_)[k] = start_of(std::get<I>(terms_), f, k)), ...);
     });

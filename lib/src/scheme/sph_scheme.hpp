@@ -79,8 +79,11 @@ class SphScheme final : public Simulation {
     }
     thermodynamics_due_ = true;
     // The second buffer gets its shape once; from here on each step writes
-    // every field of one from the other (step()).
+    // every field of one from the other (step()). p and cs have no second
+    // buffer: no step reads them, and they stay with the current state.
     previous_ = s_;
+    previous_.p = std::vector<double>();  // not `= {}`, which keeps the capacity
+    previous_.cs = std::vector<double>();
     previous_rates_ = rates_;
   }
 
@@ -108,6 +111,8 @@ class SphScheme final : public Simulation {
     // writes the new state into the other buffer, so no step copies the
     // whole state.
     std::swap(s_, previous_);
+    s_.p.swap(previous_.p);
+    s_.cs.swap(previous_.cs);
     std::swap(rates_, previous_rates_);
     previous_time_ = time_;
     previous_step_ = step_;
@@ -241,6 +246,8 @@ class SphScheme final : public Simulation {
   // p and cs from the final u of a step: the equation of state's, or
   // the smoothed pressure when the force reads that.
   void finish_thermodynamics(ParticleState& s) const {
+    s.p.resize(s.size());  // a copy of previous_ has none
+    s.cs.resize(s.size());
     if (pass_->smoothed_pressure()) {
       smoothed_pressure_of(s);
       return;

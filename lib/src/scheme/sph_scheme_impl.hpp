@@ -64,12 +64,12 @@ void SphScheme<Kernel, Smoothing>::build_fluid(double width) {
   build_ghost_layer(s_.x, left_, right_, scene_.xmin, scene_.xmax, width, f.layer);
   const std::size_t total = f.size();
   for (auto* field : {&f.v, &f.m, &f.h, &f.inv_h, &f.rho, &f.u, &f.p, &f.cs, &f.omega, &f.reach})
-    field->resize(total);
+    resize_extended(*field, total);
   if (pass_->smoothed_pressure())
-    f.p_grad_h.resize(total);
+    resize_extended(f.p_grad_h, total);
   else
     f.p_grad_h.clear();
-  for (std::size_t k = 0; k < total; ++k) f.m[k] = s_.m[f.layer.source[k]];
+  for (std::size_t k = 0; k < total; ++k) f.m[k] = s_.m[f.layer.source(k)];
 }
 
 // Density (and h) of every moving particle by summation over the fluid.
@@ -149,6 +149,11 @@ void SphScheme<Kernel, Smoothing>::fill_fluid() {
         }
         const std::size_t k = f.real(i);
         f.u[k] = u;
+        // Also for a force that reads the smoothed pressure, which
+        // overwrites them (smooth_pressure): skipping them behind a test
+        // cost 14 instructions per particle-step more on the default
+        // scheme and 7 more on pressure-energy (valgrind, Sod n = 1800,
+        // 2026-12-21), GCC 12 compiling the loop worse.
         f.p[k] = eos_.pressure(s_.rho[i], u);
         f.cs[k] = eos_.sound_speed(s_.rho[i], f.p[k]);
         f.v[k] = moving ? Leapfrog::predicted(s_.v[i], rates.dv_dt[i], predict_dt_) : s_.v[i];
@@ -161,13 +166,13 @@ void SphScheme<Kernel, Smoothing>::fill_fluid() {
     fail("density " + format_double(s_.rho[bad]), bad);
   }
   auto ghost = [&](std::size_t k) {
-    const std::size_t i = f.layer.source[k];
+    const std::size_t i = f.layer.source(k);
     const std::size_t ki = f.real(i);
     copy_smoothing(k, i);
     f.u[k] = f.u[ki];
     f.p[k] = f.p[ki];
     f.cs[k] = f.cs[ki];
-    f.v[k] = f.layer.v_sign[k] * f.v[ki];
+    f.v[k] = f.layer.v_sign(k) * f.v[ki];
   };
   for (std::size_t k = 0; k < f.layer.first_real; ++k) ghost(k);
   for (std::size_t k = f.real(s_.size()); k < f.size(); ++k) ghost(k);
@@ -195,7 +200,7 @@ void SphScheme<Kernel, Smoothing>::smooth_pressure(Fluid& f, std::size_t count) 
       f.p_grad_h[k] = Smoothing::kAdaptive ? f.h[k] * f.h[k] * dsum_dh / (scene_.eta * f.omega[k]) : 0.0;
   });
   auto ghost = [&](std::size_t k) {
-    const std::size_t ki = f.real(f.layer.source[k]);
+    const std::size_t ki = f.real(f.layer.source(k));
     f.p[k] = f.p[ki];
     f.cs[k] = f.cs[ki];
     if (!f.p_grad_h.empty()) f.p_grad_h[k] = f.p_grad_h[ki];
@@ -216,7 +221,7 @@ void SphScheme<Kernel, Smoothing>::smoothed_pressure_of(ParticleState& s) const 
   const std::size_t total = f.size();
   for (auto* field : {&f.m, &f.h, &f.rho, &f.u, &f.p, &f.cs, &f.omega}) field->resize(total);
   for (std::size_t k = 0; k < total; ++k) {
-    const std::size_t i = f.layer.source[k];
+    const std::size_t i = f.layer.source(k);
     f.m[k] = s.m[i];
     f.h[k] = s.h[i];
     f.rho[k] = s.rho[i];
