@@ -108,16 +108,18 @@ startup() {
 
 io() {
   local n=${IO_N:-1000000}
-  echo "# CSV and netCDF I/O at N = $n, median of $repeat runs (cpu includes init's density solve)"
+  echo "# CSV and netCDF I/O, and a run's peak memory, at N = $n, median of $repeat runs (cpu includes init's density solve)"
   "$sphtube" -q init --scene sod -n "$n" -o "$tmp/big.csv"
   "$sphtube" -q convert "$tmp/big.csv" -o "$tmp/big.nc"
   echo "command,cpu_s,peak_kb,bytes_per_particle"
   local line convert_cpu compare_cpu to_netcdf_cpu
-  for what in init convert compare compare-stdin to-netcdf compare-netcdf; do
+  for what in init run convert compare compare-stdin to-netcdf compare-netcdf; do
     case $what in
       to-netcdf) line=$(cpu_and_peak "$sphtube" -q convert "$tmp/big.csv" -o "$tmp/big2.nc"); to_netcdf_cpu=${line%%,*} ;;
       compare-netcdf) line=$(cpu_and_peak "$sphtube" -q compare "$tmp/big.nc") ;;
       init) line=$(cpu_and_peak "$sphtube" -q init --scene sod -n "$n" -o "$tmp/big2.csv") ;;
+      # About 7 steps: the peak memory of a run, read, steps and write.
+      run) line=$(cpu_and_peak "$sphtube" -q run --t-end 1e-6 "$tmp/big.csv" -o "$tmp/big2.csv") ;;
       convert) line=$(cpu_and_peak "$sphtube" -q convert "$tmp/big.csv" -o "$tmp/big2.csv"); convert_cpu=${line%%,*} ;;
       compare) line=$(cpu_and_peak "$sphtube" -q compare "$tmp/big.csv"); compare_cpu=${line%%,*} ;;
       compare-stdin) line=$(cpu_and_peak sh -c 'exec "$0" -q compare < "$1"' "$sphtube" "$tmp/big.csv") ;;
