@@ -343,15 +343,15 @@ int cmd_run(const Context& ctx, const Args& args) {
   // The simulation's state now, with its last pass, to the output or to
   // the checkpoint.
   auto emit_current = [&](const char* status) {
-    LastPass last;
-    sim->save_last_pass(last);
-    emit(header_of(sim->state(), sim->time(), sim->step_count(), status), sim->state(), last);
+    sim->with_last_pass([&](const LastPass& last) {
+      emit(header_of(sim->state(), sim->time(), sim->step_count(), status), sim->state(), last);
+    });
   };
   auto checkpoint_current = [&] {
-    LastPass last;
-    sim->save_last_pass(last);
-    checkpoint->write(header_of(sim->state(), sim->time(), sim->step_count(), "checkpoint"), sim->state(), last,
-                      write_options(vm));
+    sim->with_last_pass([&](const LastPass& last) {
+      checkpoint->write(header_of(sim->state(), sim->time(), sim->step_count(), "checkpoint"), sim->state(), last,
+                        write_options(vm));
+    });
   };
   // The output is whole once committed: the checkpoint has done its job.
   auto commit = [&] {

@@ -114,3 +114,39 @@ TEST_CASE("a failed step hands on the state it started from bit for bit", "[regr
     CHECK(message == f.message);
   }
 }
+
+TEST_CASE("a lent last pass is the saved one and leaves the run as it was", "[regression]") {
+  // with_last_pass lends the rates to an output instead of copying them:
+  // the output sees what save_last_pass gives, and the steps after are
+  // those of a run that lent nothing, bit for bit.
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, {"viscosity.switch=cullen-dehnen"}, {"sph.h=fixed", "sph.eta=4"}}) {
+    std::vector<std::string> keys = {"particles.n=200"};
+    keys.insert(keys.end(), extra.begin(), extra.end());
+    const Scene scene = Scene::load("sod", keys);
+    INFO((extra.empty() ? "default" : extra.front()));
+    const Snapshot initial = make_initial_snapshot(scene);
+    auto lending = make_simulation(scene, initial.particles, 0.0, 0);
+    auto other = make_simulation(scene, initial.particles, 0.0, 0);
+    RunOptions opts;
+    opts.t_end = 0.02;
+    run(*lending, opts);
+    run(*other, opts);
+    LastPass saved;
+    lending->save_last_pass(saved);
+    REQUIRE(!saved.empty());
+    int calls = 0;
+    lending->with_last_pass([&](const LastPass& lent) {
+      check_same(lent, saved);
+      ++calls;
+    });
+    CHECK(calls == 1);
+    LastPass after;
+    lending->save_last_pass(after);
+    check_same(after, saved);
+    opts.t_end = 0.04;
+    run(*lending, opts);
+    run(*other, opts);
+    check_same(lending->state(), other->state());
+  }
+}

@@ -58,6 +58,10 @@ class Simulation {
   // What the next step reads of the last force pass (state.hpp), copied
   // into `into`, whose arrays keep their capacity from call to call.
   virtual void save_last_pass(LastPass& into) const = 0;
+  // Calls use(last) with what save_last_pass() gives, its rates lent by
+  // the simulation for the call instead of copied (an output of a large
+  // run holds no second copy of them). The simulation is unchanged after.
+  virtual void with_last_pass(const std::function<void(const LastPass&)>& use) = 0;
 };
 
 // Turns the scene's strings into the scheme's types once (docs/CODING.md, Terms) and

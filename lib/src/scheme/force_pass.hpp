@@ -123,7 +123,8 @@ class ForcePassOf final : public ForcePass {
   template <std::size_t... I>
   void prepare(const ParticleState& s, const Fluid& f, std::index_sequence<I...>) {
     const std::size_t n = f.size();
-    rates_.assign(n, RateSum{});
+    resize_extended(rates_, n);  // not assign(n, ...), which reallocates whenever n grows
+    std::fill(rates_.begin(), rates_.end(), RateSum{});
     (std::get<I>(inputs_).resize(n), ...);
     (std::get<I>(sums_).resize(n), ...);
     threads_.parallel_for(0, n, [&](std::size_t k) __attribute__((always_inline)) {

@@ -100,6 +100,26 @@ class SphScheme final : public Simulation {
     into.boundary_force = boundary_force_;
   }
 
+  void with_last_pass(const std::function<void(const LastPass&)>& use) override {
+    LastPass lent;
+    // The rates move into `lent` and back, also if `use` throws.
+    struct Lend {
+      Rates& own;
+      Rates& lent;
+      Lend(Rates& own_rates, Rates& lent_rates) : own(own_rates), lent(lent_rates) { swap_rates(); }
+      ~Lend() { swap_rates(); }
+      void swap_rates() {
+        own.dv_dt.swap(lent.dv_dt);
+        own.du_dt.swap(lent.du_dt);
+        if constexpr (Smoothing::kAdaptive) own.dh_dt.swap(lent.dh_dt);
+      }
+    } lend(rates_, lent.rates);
+    if (switch_) switch_->save(lent);
+    lent.dt_allowed = dt_allowed_;
+    lent.boundary_force = boundary_force_;
+    use(lent);
+  }
+
   double allowed_dt() const override { return dt_allowed_; }
   double dt_min() const override { return scene_.dt_min; }
 
