@@ -327,6 +327,34 @@ instructions per particle-step (1508 while the mass density at the number densit
 sum of its own) against the standard force's 966, for two neighbour scans per particle instead
 of about one (h by number with the mass density in the same scan, then Pbar).
 The scheme choice below takes it for lax and stationary-contact.
+
+## Smoothing the initial jump: Sod
+
+Sod's blip is made at t = 0, so a start that smooths the jump was measured as a cure:
+`particles.jump_width = W` gives rho, v and p a Fermi profile W mean spacings wide. `compare`
+of the t = 0.2 output (spatial L1 of rho; the contact metrics as `compare` reports them),
+2026-12-18:
+
+    sphtube init --scene sod -n N --set particles.jump_width=W [--set sph.force=pressure-energy] | sphtube run | sphtube compare
+
+| n | W | force | L1(rho), spatial | blip | u spike | head overshoot |
+|---|---|---|---|---|---|---|
+| 1800 | 0 | standard | 9.10e-4 | 10.1% | 7.1% | 1.09% |
+| 1800 | 0.5 | standard | 1.36e-3 | 4.4% | 2.6% | 0.25% |
+| 1800 | 1 | standard | 2.24e-3 | 2.3% | 0 | 0.06% |
+| 1800 | 2 | standard | 4.05e-3 | 0.74% | 0 | 0 |
+| 1800 | 0 | pressure-energy | 9.62e-4 | 1.5% | 5.5% | 1.25% |
+| 1800 | 0.5 | pressure-energy | 1.36e-3 | 0.98% | 1.9% | 0.31% |
+| 1800 | 1 | pressure-energy | 2.25e-3 | 0.68% | 0 | 0.11% |
+| 800 | 0 | standard | 2.07e-3 | 10.1% | 7.1% | 1.64% |
+| 800 | 1 | standard | 5.03e-3 | 2.3% | 0 | 0.01% |
+
+The blip, the u spike and the rarefaction head's overshoot go, but L1(rho) grows 1.5 times at
+half a spacing and 2.5 times at one: a contact smoothed at the start never steepens again, and
+that costs more than the flaws did. Smoothing only p and v, with rho left sharp (measured with
+a temporary change to init, widths 0.5 to 4 at n = 800 and 1800), was worse: blip 58-81% with
+the standard force and 19-44% with pressure-energy. No start-up treatment gives a blip of 2%
+at no cost in L1; every scene keeps `particles.jump_width = 0`.
 TEXT
 } >> "$tmp/report.md"
 {
