@@ -340,17 +340,17 @@ int cmd_run(const Context& ctx, const Args& args) {
     ctx.log->debug("wrote the snapshot at t = {}, step {} ({})", format_double(header.time), header.step,
                    header.info_value("status").value_or(""));
   };
-  // The simulation's state now, with its last pass, to the output or to
-  // the checkpoint.
-  auto emit_current = [&](const char* status) {
+  // The simulation's state now, with its last pass and a header of the
+  // given status, to `sink`: the output or the checkpoint.
+  auto with_current = [&](const char* status, const auto& sink) {
     sim->with_last_pass([&](const LastPass& last) {
-      emit(header_of(sim->state(), sim->time(), sim->step_count(), status), sim->state(), last);
+      sink(header_of(sim->state(), sim->time(), sim->step_count(), status), sim->state(), last);
     });
   };
+  auto emit_current = [&](const char* status) { with_current(status, emit); };
   auto checkpoint_current = [&] {
-    sim->with_last_pass([&](const LastPass& last) {
-      checkpoint->write(header_of(sim->state(), sim->time(), sim->step_count(), "checkpoint"), sim->state(), last,
-                        write_options(vm));
+    with_current("checkpoint", [&](const Snapshot& header, const ParticleState& state, const LastPass& last) {
+      checkpoint->write(header, state, last, write_options(vm));
     });
   };
   // The output is whole once committed: the checkpoint has done its job.

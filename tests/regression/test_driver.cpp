@@ -83,10 +83,15 @@ TEST_CASE("a failed step hands on the state it started from bit for bit", "[regr
   // Ten times the stable Courant factor blows each of these up within a few
   // steps (measured: steps 4 to 9); the switch keeps div v of the step
   // before, frozen ends keep particles that the step copies, fixed h the
-  // h that it copies.
+  // h that it copies. Periodic ends, the gas advected at v = 1 and unequal
+  // masses: particles wrap and are sorted in every step, the failing one
+  // too, and m, which has one buffer, must come back in the order that
+  // step started from.
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{}, {"viscosity.switch=cullen-dehnen"}, {"viscosity.switch=morris-monaghan"},
         {"domain.left=frozen", "domain.right=frozen"}, {"domain.left=periodic", "domain.right=periodic"},
+        {"domain.left=periodic", "domain.right=periodic", "particles.placement=equal-spacing", "left.v=1",
+         "right.v=1"},
         {"sph.h=fixed", "sph.eta=4"}}) {
     std::vector<std::string> keys = {"particles.n=200", "time.courant=3", "time.force=0"};
     keys.insert(keys.end(), extra.begin(), extra.end());

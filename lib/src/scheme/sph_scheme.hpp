@@ -60,6 +60,8 @@ class SphScheme final : public Simulation {
     if (frozen_left_ + frozen_right_ >= n)
       throw ConfigError("the frozen ends hold all " + std::to_string(n) + " particles");
     if (s_.omega.size() != n) s_.omega.assign(n, 1.0);
+    s_.p.resize(n);  // state() fills them
+    s_.cs.resize(n);
     for (std::size_t i = 1; i < n; ++i)
       if (!(s_.x[i] >= s_.x[i - 1])) throw InputError("snapshot", i + 1, "particles are not sorted by x");
     rates_.resize(n);
@@ -79,11 +81,14 @@ class SphScheme final : public Simulation {
     }
     thermodynamics_due_ = true;
     // The second buffer gets its shape once; from here on each step writes
-    // every field of one from the other (step()). p and cs have no second
-    // buffer: no step reads them, and they stay with the current state.
+    // every field of one from the other (step()). p, cs and m have no
+    // second buffer and stay with the current state: no step reads p and
+    // cs, and m changes only when a step sorts the particles, which keeps
+    // the old order's copy for last_good() (permute()).
     previous_ = s_;
     previous_.p = std::vector<double>();  // not `= {}`, which keeps the capacity
     previous_.cs = std::vector<double>();
+    previous_.m = std::vector<double>();
     previous_rates_ = rates_;
   }
 
@@ -94,10 +99,7 @@ class SphScheme final : public Simulation {
       into.rates.dh_dt = rates_.dh_dt;
     else
       into.rates.dh_dt.clear();
-    into.div_v.clear();
-    if (switch_) switch_->save(into);
-    into.dt_allowed = dt_allowed_;
-    into.boundary_force = boundary_force_;
+    save_pass_scalars(into);
   }
 
   void with_last_pass(const std::function<void(const LastPass&)>& use) override {
@@ -114,9 +116,7 @@ class SphScheme final : public Simulation {
         if constexpr (Smoothing::kAdaptive) own.dh_dt.swap(lent.dh_dt);
       }
     } lend(rates_, lent.rates);
-    if (switch_) switch_->save(lent);
-    lent.dt_allowed = dt_allowed_;
-    lent.boundary_force = boundary_force_;
+    save_pass_scalars(lent);
     use(lent);
   }
 
@@ -133,6 +133,8 @@ class SphScheme final : public Simulation {
     std::swap(s_, previous_);
     s_.p.swap(previous_.p);
     s_.cs.swap(previous_.cs);
+    s_.m.swap(previous_.m);
+    if (!previous_.m.empty()) previous_.m = std::vector<double>();  // the step before sorted
     std::swap(rates_, previous_rates_);
     previous_time_ = time_;
     previous_step_ = step_;
@@ -144,11 +146,10 @@ class SphScheme final : public Simulation {
     // solve for h gets its start, h + dt dh/dt, which it then corrects with
     // a single density sum for most particles. Every field the step reads
     // before writing it comes from the previous buffer: all of a frozen
-    // particle's, and a moving one's mass and alpha (its rho, Omega, p and
-    // cs are written before they are read).
+    // particle's, and a moving one's alpha (its rho, Omega, p and cs are
+    // written before they are read).
     const ParticleState& from = previous_;
     threads_.parallel_for(0, s_.size(), [&](std::size_t i) __attribute__((always_inline)) {
-      s_.m[i] = from.m[i];
       if (switch_) s_.alpha[i] = from.alpha[i];
       if (i >= first && i < last) [[likely]] {
         Leapfrog::kick_drift(from, previous_rates_, s_, i, dt);
@@ -193,6 +194,9 @@ class SphScheme final : public Simulation {
 
   SavedStep last_good() const override {
     SavedStep good{previous_, {}, previous_time_, previous_step_};
+    if (good.state.m.empty()) good.state.m = s_.m;  // the order did not change
+    good.state.p.resize(good.state.size());
+    good.state.cs.resize(good.state.size());
     finish_thermodynamics(good.state);
     good.pass.rates = previous_rates_;
     if constexpr (!Smoothing::kAdaptive) good.pass.rates.dh_dt.clear();
@@ -242,6 +246,14 @@ class SphScheme final : public Simulation {
     return true;
   }
 
+  // What a last pass holds besides the rates.
+  void save_pass_scalars(LastPass& into) const {
+    into.div_v.clear();
+    if (switch_) switch_->save(into);
+    into.dt_allowed = dt_allowed_;
+    into.boundary_force = boundary_force_;
+  }
+
   [[noreturn]] void fail(const std::string& what, std::size_t particle) const {
     std::ostringstream msg;
     msg << "step " << step_ << ", t = " << format_double(time_) << ", particle " << particle << " at x = "
@@ -266,8 +278,6 @@ class SphScheme final : public Simulation {
   // p and cs from the final u of a step: the equation of state's, or
   // the smoothed pressure when the force reads that.
   void finish_thermodynamics(ParticleState& s) const {
-    s.p.resize(s.size());  // a copy of previous_ has none
-    s.cs.resize(s.size());
     if (pass_->smoothed_pressure()) {
       smoothed_pressure_of(s);
       return;

@@ -43,6 +43,8 @@ void SphScheme<Kernel, Smoothing>::permute(const std::vector<std::size_t>& order
     return out;
   };
   auto sort_field = [&](std::vector<double>& field) { field = sorted(field); };
+  // m has one buffer (prepare()): last_good() takes the old order's from here.
+  if (previous_.m.empty()) previous_.m = s_.m;
   for (auto* field : {&s_.x, &s_.v, &s_.m, &s_.h, &s_.rho, &s_.u, &s_.p, &s_.cs, &s_.omega, &s_.alpha})
     sort_field(*field);
   // The predictor's rates in the new order, leaving the previous buffer's
