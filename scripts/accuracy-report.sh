@@ -355,6 +355,58 @@ that costs more than the flaws did. Smoothing only p and v, with rho left sharp 
 a temporary change to init, widths 0.5 to 4 at n = 800 and 1800), was worse: blip 58-81% with
 the standard force and 19-44% with pressure-energy. No start-up treatment gives a blip of 2%
 at no cost in L1; every scene keeps `particles.jump_width = 0`.
+
+## The blip against L1: three forms of conductivity
+
+Where does the conductivity's cost in L1(rho) come from? Sod at n = 1800, `compare --window`
+over the rarefaction (0.1:0.5), the contact (0.5:0.78) and the shock (0.78:0.9), mean over the
+particles in each window, 2026-12-21:
+
+    sphtube init --scene sod -n 1800 [--set conductivity.form=price08] | sphtube run | sphtube compare --window A:B
+
+| scheme | rarefaction | contact | shock |
+|---|---|---|---|
+| sod's (no conductivity) | 6.60e-4 | 5.91e-4 | 2.23e-3 |
+| price08, alpha_u = 1 | 6.31e-4 | 1.50e-3 | 2.39e-3 |
+
+All of it is at the contact: the conductivity diffuses u across it, and at equal pressure that
+widens the density jump. Two other forms were measured with a temporary change to
+`price08_conductivity.hpp` (not kept), to see whether a conductivity that spares the contact
+in equilibrium does better: "pressure", the flux of Price (2008) with the jump u_i - u_j
+replaced by (p_i - p_j) / ((gamma - 1) rhobar_ij), which vanishes at a contact without a blip;
+and "entropy", Price's flux times |A_i - A_j| / max(A_i, A_j) with A = p / rho^gamma, which
+vanishes in a rarefaction and nearly so in a weak shock (A changes by 5% across Sod's). Sod
+at n = 1800, the whole window:
+
+| form | alpha_u | L1(rho) | L1(rho), spatial | blip | u spike | head overshoot |
+|---|---|---|---|---|---|---|
+| none | - | 7.31e-4 | 9.10e-4 | 10.1% | 7.1% | 1.09% |
+| price08 | 0.1 | 8.03e-4 | 1.03e-3 | 3.5% | 0.4% | 1.08% |
+| price08 | 0.25 | 8.47e-4 | 1.11e-3 | 2.4% | 0 | 1.06% |
+| price08 | 0.5 | 8.76e-4 | 1.17e-3 | 1.5% | 0 | 1.03% |
+| price08 | 1 | 9.30e-4 | 1.27e-3 | 1.0% | 0 | 0.96% |
+| price08 | 2 | 1.01e-3 | 1.44e-3 | 0.76% | 0 | 0.84% |
+| pressure | 0.1 | 7.61e-4 | 9.75e-4 | 4.5% | 3.6% | 1.04% |
+| pressure | 0.5 | 8.11e-4 | 1.10e-3 | 2.8% | 0.02% | 0.85% |
+| pressure | 1 | 8.77e-4 | 1.22e-3 | 2.1% | 0 | 0.65% |
+| pressure | 2 | 1.06e-3 | 1.49e-3 | 1.6% | 0 | 0.38% |
+| pressure | 4 | 1.48e-3 | 1.98e-3 | 1.4% | 0.4% | 0.17% |
+| entropy | 0.1 | 7.57e-4 | 9.52e-4 | 6.2% | 4.0% | 1.09% |
+| entropy | 0.5 | 7.96e-4 | 1.02e-3 | 4.3% | 1.8% | 1.09% |
+| entropy | 1 | 8.21e-4 | 1.06e-3 | 2.8% | 0 | 1.09% |
+| entropy | 2 | 8.51e-4 | 1.11e-3 | 2.2% | 0 | 1.09% |
+| entropy | 4 | 8.72e-4 | 1.14e-3 | 1.5% | 0 | 1.08% |
+
+At alpha_u = 1 the contact window's L1 is 1.15e-3 (pressure) and 9.75e-4 (entropy) against
+1.50e-3 (price08) and 5.91e-4 without. The three forms lie on one curve of blip against L1: a
+blip of 2.2-2.4% costs 16% in L1, 1.5% costs 19-20%, whichever form. The blip is made at the
+start, where the initial jump in p is the contact's own, so any form that removes it acts there
+then, and what it heats stays as a wider contact: no dissipation of this kind gives a blip of
+2% at no cost in L1 (Puri & Ramachandran 2013, arXiv:1311.2167, "SPH entropy errors and the pressure blip", reach the same
+conclusion, that the error is made at start-up and only dissipation removes it). The
+pressure-energy force, 1.5% at 11% more L1 (above), remains the cheapest blip. The pressure form
+brings the rarefaction head's overshoot to 0.38% at alpha_u = 2 (the target's 0.5%), at 45%
+more L1, so neither form was kept.
 TEXT
 } >> "$tmp/report.md"
 {
