@@ -25,7 +25,7 @@ PairSet oracle_pairs(const std::vector<double>& x, const std::vector<double>& re
 PairSet fast_pairs(const std::vector<double>& x, const std::vector<double>& reach, std::size_t& calls) {
   PairSet pairs;
   calls = 0;
-  for_each_pair(std::span<const double>(x), std::span<const double>(reach), [&](std::size_t i, std::size_t j) {
+  for_each_pair(std::span<const double>(x), std::span<const double>(reach), 1.0, [&](std::size_t i, std::size_t j) {
     ++calls;
     pairs.insert({std::min(i, j), std::max(i, j)});
   });
@@ -100,7 +100,7 @@ TEST_CASE("periodic ghosts give the minimum-image pairs", "[neighbours]") {
     // Pairs touching a real particle, mapped back to real indices.
     PairSet found;
     std::size_t cross = 0;
-    for_each_pair(std::span<const double>(layer.x), std::span<const double>(ext_reach), [&](std::size_t a, std::size_t b) {
+    for_each_pair(std::span<const double>(layer.x), std::span<const double>(ext_reach), 1.0, [&](std::size_t a, std::size_t b) {
       if (layer.is_ghost(a) && layer.is_ghost(b)) return;
       const auto i = layer.source(a), j = layer.source(b);
       if (layer.is_ghost(a) || layer.is_ghost(b)) ++cross;

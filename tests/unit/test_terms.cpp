@@ -74,8 +74,8 @@ Fluid make_fluid(const std::vector<Particle>& ps) {
     f.p.push_back(q.p);
     f.cs.push_back(q.cs);
     f.omega.push_back(q.omega);
-    f.reach.push_back(KernelM4::kSupport * q.h);
   }
+  f.support = KernelM4::kSupport;
   f.layer.first_real = 0;
   f.layer.n_real = ps.size();
   return f;

@@ -13,29 +13,31 @@
 namespace sphtube {
 
 // Calls pair(i, j), i < j, exactly once for every pair of sorted positions
-// with x_j - x_i < max(reach_i, reach_j). Particle i scans right for j within
-// its own reach, and left for j within its reach but beyond j's (the pairs j
-// did not find).
+// with x_j - x_i < max(reach_i, reach_j), reach_k = support h_k (the
+// kernel's support in units of h times each particle's h, which saves the
+// scheme an array of reaches). Particle i scans right for j within its own
+// reach, and left for j within its reach but beyond j's (the pairs j did
+// not find).
 // The pairs that particles [begin, end) find: calls for disjoint ranges
 // cover disjoint sets of pairs, so threads can take one range each.
 template <class PairFn>
-void for_each_pair(std::span<const double> x, std::span<const double> reach, std::size_t begin, std::size_t end,
-                   PairFn&& pair) {
+void for_each_pair(std::span<const double> x, std::span<const double> h, double support, std::size_t begin,
+                   std::size_t end, PairFn&& pair) {
   const std::size_t n = x.size();
   for (std::size_t i = begin; i < end; ++i) {
-    const double reach_i = reach[i];
+    const double reach_i = support * h[i];
     for (std::size_t j = i + 1; j < n && x[j] - x[i] < reach_i; ++j) pair(i, j);
     for (std::size_t j = i; j-- > 0;) {
       const double r = x[i] - x[j];
       if (r >= reach_i) break;
-      if (r >= reach[j]) pair(j, i);
+      if (r >= support * h[j]) pair(j, i);
     }
   }
 }
 
 template <class PairFn>
-void for_each_pair(std::span<const double> x, std::span<const double> reach, PairFn&& pair) {
-  for_each_pair(x, reach, 0, x.size(), std::forward<PairFn>(pair));
+void for_each_pair(std::span<const double> x, std::span<const double> h, double support, PairFn&& pair) {
+  for_each_pair(x, h, support, 0, x.size(), std::forward<PairFn>(pair));
 }
 
 // Calls neighbour(j, r) for every j != k with r = |x_j - x_k| < radius.

@@ -153,7 +153,7 @@ class ForcePassOf final : public ForcePass {
   // The pairs that the particles of one chunk find. (flatten: the terms,
   // the kernel and the deposits inlined into one loop, as if written by hand.)
   [[gnu::flatten]] void scan(const Fluid& f, Halo& halo) {
-    for_each_pair(std::span<const double>(f.layer.x), std::span<const double>(f.reach), halo.lo, halo.hi,
+    for_each_pair(std::span<const double>(f.layer.x), std::span<const double>(f.h), f.support, halo.lo, halo.hi,
                   [&](std::size_t i, std::size_t j) { interact(f, halo, i, j, Index{}); });
   }
 

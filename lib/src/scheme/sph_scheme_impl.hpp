@@ -65,8 +65,8 @@ void SphScheme<Kernel, Smoothing>::build_fluid(double width) {
   Fluid& f = fluid_;
   build_ghost_layer(s_.x, left_, right_, scene_.xmin, scene_.xmax, width, f.layer);
   const std::size_t total = f.size();
-  for (auto* field : {&f.v, &f.m, &f.h, &f.inv_h, &f.rho, &f.u, &f.p, &f.cs, &f.omega, &f.reach})
-    resize_extended(*field, total);
+  f.support = Kernel::kSupport;
+  for (auto* field : {&f.v, &f.m, &f.h, &f.inv_h, &f.rho, &f.u, &f.p, &f.cs, &f.omega}) resize_extended(*field, total);
   if (pass_->smoothed_pressure())
     resize_extended(f.p_grad_h, total);
   else
@@ -136,7 +136,6 @@ void SphScheme<Kernel, Smoothing>::fill_fluid() {
   auto copy_smoothing = [&](std::size_t k, std::size_t i) {
     f.h[k] = s_.h[i];
     f.inv_h[k] = 1.0 / s_.h[i];
-    f.reach[k] = Kernel::kSupport * s_.h[i];
     f.rho[k] = s_.rho[i];
     f.omega[k] = s_.omega[i];
   };

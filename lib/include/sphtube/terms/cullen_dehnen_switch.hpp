@@ -33,8 +33,8 @@ struct CullenDehnenSignal : TermBase {
     const Fluid& f = pr.f;
     const double v = 0.5 * (f.cs[pr.i] + f.cs[pr.j]) - std::min(pr.w_ij, 0.0);
     // beyond H_i the pair leaves v_sig,i as it is (0 is below cs_i)
-    sum_i.v_sig = pr.r < f.reach[pr.i] ? v : 0.0;
-    sum_j.v_sig = pr.r < f.reach[pr.j] ? v : 0.0;
+    sum_i.v_sig = pr.r < f.reach(pr.i) ? v : 0.0;
+    sum_j.v_sig = pr.r < f.reach(pr.j) ? v : 0.0;
   }
   void end(const Fluid&, std::size_t, std::size_t i, const Sum& sum, TermContext&) noexcept { v_sig[i] = sum.v_sig; }
   void outputs(PassOutputs& out) const noexcept { out.v_sig = v_sig; }

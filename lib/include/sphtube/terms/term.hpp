@@ -40,12 +40,14 @@ namespace sphtube {
 // Ghosts copy their source particle, velocity mirrored in a wall.
 struct Fluid {
   GhostLayer layer;
-  std::vector<double> v, m, h, inv_h, rho, u, p, cs, omega, reach;
+  std::vector<double> v, m, h, inv_h, rho, u, p, cs, omega;
+  double support = 0.0;  // the kernel's support in units of h
   // The pressure-energy force's grad-h term G (pressure_energy_force.hpp);
   // empty for every other force. p is then its smoothed pressure.
   std::vector<double> p_grad_h;
   std::size_t size() const noexcept { return layer.x.size(); }
   std::size_t real(std::size_t i) const noexcept { return layer.first_real + i; }
+  double reach(std::size_t k) const noexcept { return support * h[k]; }  // the kernel's support at h_k
 };
 
 // One pair, i left of j (x_i <= x_j), in the glossary's names, with the
