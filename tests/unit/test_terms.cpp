@@ -471,6 +471,16 @@ TEST_CASE("velocity divergence: div v = a for v = a x on a lattice, and dh/dt = 
   // dh/dt = h div v (h = eta m / rho in 1D)
   for (std::size_t i = 0; i < f.size(); ++i) CHECK(rates.dh_dt[i] == Approx(s.h[i] * div.div_v[i]).epsilon(kRoundOff));
   CHECK(rates.dh_dt[kCentre] > 0.0);  // an expanding flow: h grows
+
+  // Without a switch to read it div v is not kept, and dh/dt is the same.
+  VelocityDivergence rate_only{{}, true, false, {}};
+  rate_only.init(s);
+  Rates rates_only;
+  rates_only.resize(s.size());
+  TermContext ctx_only{s, rates_only, f, 0, f.size()};
+  for (std::size_t i = 0; i < f.size(); ++i) rate_only.end(f, i, i, sums[i], ctx_only);
+  CHECK(rate_only.div_v.empty());
+  CHECK(rates_only.dh_dt == rates.dh_dt);
 }
 
 namespace {

@@ -62,7 +62,7 @@ struct SchemeTable {
   SchemeParts with_switch(Force force, Terms... terms) const {
     // adaptive h (the grad-h force, or gsph with adaptive h) needs div v for dh/dt
     constexpr bool kAdaptive = Force::kAdaptiveH;
-    const VelocityDivergence div_v{{}, kAdaptive, {}};
+    const VelocityDivergence div_v{{}, kAdaptive, true, {}};  // for a switch
     if constexpr (std::is_same_v<Alpha, ParticleAlpha>) {
       const double a_max = p.alpha, a_min = p.alpha_min;
       switch (p.viscosity_switch) {
@@ -80,7 +80,7 @@ struct SchemeTable {
     } else {
       if (p.viscosity_switch != ViscositySwitch::kNone) throw ConfigError("a viscosity switch needs a viscosity");
       if constexpr (kAdaptive)
-        return pass(nullptr, force, terms..., div_v);
+        return pass(nullptr, force, terms..., VelocityDivergence{{}, true, false, {}});
       else
         return pass(nullptr, force, terms...);
     }

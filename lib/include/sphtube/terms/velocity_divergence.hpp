@@ -11,21 +11,27 @@
 namespace sphtube {
 
 struct VelocityDivergence : TermBase {
-  bool h_rate;                // adaptive h: also dh/dt = h div v
-  std::vector<double> div_v;  // per real particle, after each force pass
+  bool h_rate;  // adaptive h: also dh/dt = h div v
+  // A viscosity switch reads div v (outputs()): only then is it kept, per
+  // real particle after each force pass (8 B per particle otherwise unread).
+  bool keep = true;
+  std::vector<double> div_v;
 
   struct Sum {
     double sum = 0.0;  // sum_j m_j v_ij dW_ij(h_i)/dx_i
     void merge(const Sum& o) noexcept { sum += o.sum; }
   };
-  void init(ParticleState& s) { div_v.assign(s.size(), 0.0); }
+  void init(ParticleState& s) {
+    if (keep) div_v.assign(s.size(), 0.0);
+  }
   void pair(const Pair& pr, const Input&, const Input&, PairForce&, Sum& sum_i, Sum& sum_j) const noexcept {
     sum_i.sum = pr.f.m[pr.j] * pr.v_ij * pr.grad_i;
     sum_j.sum = pr.f.m[pr.i] * pr.v_ij * pr.grad_j;
   }
   void end(const Fluid& f, std::size_t k, std::size_t i, const Sum& sum, TermContext& ctx) noexcept {
-    div_v[i] = -sum.sum / (f.omega[k] * f.rho[k]);
-    if (h_rate) ctx.rates.dh_dt[i] = ctx.s.h[i] * div_v[i];
+    const double div = -sum.sum / (f.omega[k] * f.rho[k]);
+    if (keep) div_v[i] = div;
+    if (h_rate) ctx.rates.dh_dt[i] = ctx.s.h[i] * div;
   }
   void outputs(PassOutputs& out) const noexcept { out.div_v = div_v; }
   template <class Fn>
