@@ -100,6 +100,11 @@ TEST_CASE("a failed step hands on the state it started from bit for bit", "[regr
     INFO(scene.params().t_end << " " << (extra.empty() ? "" : extra.front()) << ": " << f.message);
     REQUIRE(!f.message.empty());
     REQUIRE(f.steps >= 2);
+    // The advected case sorted: m is no longer in the initial order.
+    // (That its failing step sorts too was seen by mutation: without the
+    // old-order copy of m, permute(), this case fails on m.)
+    if (scene.params().left.v != 0.0)
+      CHECK(f.handed_on.state.m != make_initial_snapshot(scene).particles.m);
     CHECK(f.handed_on.time == f.last_completed.time);
     CHECK(f.handed_on.step == f.last_completed.step);
     check_same(f.handed_on.state, f.last_completed.state);

@@ -22,10 +22,14 @@ PairSet oracle_pairs(const std::vector<double>& x, const std::vector<double>& re
   return pairs;
 }
 
-PairSet fast_pairs(const std::vector<double>& x, const std::vector<double>& reach, std::size_t& calls) {
+// The search's reach is support * h: h = reach / support, exact for a power of 2.
+PairSet fast_pairs(const std::vector<double>& x, const std::vector<double>& reach, double support,
+                   std::size_t& calls) {
+  std::vector<double> h(reach.size());
+  for (std::size_t i = 0; i < h.size(); ++i) h[i] = reach[i] / support;
   PairSet pairs;
   calls = 0;
-  for_each_pair(std::span<const double>(x), std::span<const double>(reach), 1.0, [&](std::size_t i, std::size_t j) {
+  for_each_pair(std::span<const double>(x), std::span<const double>(h), support, [&](std::size_t i, std::size_t j) {
     ++calls;
     pairs.insert({std::min(i, j), std::max(i, j)});
   });
@@ -42,11 +46,13 @@ void check_against_oracle(std::vector<double> x, std::vector<double> reach) {
     xs.push_back(x[i]);
     rs.push_back(reach[i]);
   }
-  std::size_t calls = 0;
-  const PairSet fast = fast_pairs(xs, rs, calls);
   const PairSet slow = oracle_pairs(xs, rs);
-  CHECK(fast == slow);
-  CHECK(calls == fast.size());  // each pair exactly once
+  for (const double support : {1.0, 2.0}) {
+    std::size_t calls = 0;
+    const PairSet fast = fast_pairs(xs, rs, support, calls);
+    CHECK(fast == slow);
+    CHECK(calls == fast.size());  // each pair exactly once
+  }
 }
 
 }  // namespace
