@@ -61,7 +61,7 @@ struct Particle {
 
 // A fluid of real particles only, sorted by x.
 Fluid make_fluid(const std::vector<Particle>& ps) {
-  Fluid f;
+  Fluid f(KernelM4::kSupport);
   for (std::size_t k = 0; k < ps.size(); ++k) {
     const Particle& q = ps[k];
     f.layer.x.push_back(q.x);
@@ -75,7 +75,6 @@ Fluid make_fluid(const std::vector<Particle>& ps) {
     f.cs.push_back(q.cs);
     f.omega.push_back(q.omega);
   }
-  f.support = KernelM4::kSupport;
   f.layer.first_real = 0;
   f.layer.n_real = ps.size();
   return f;

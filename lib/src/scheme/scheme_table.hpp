@@ -80,7 +80,7 @@ struct SchemeTable {
     } else {
       if (p.viscosity_switch != ViscositySwitch::kNone) throw ConfigError("a viscosity switch needs a viscosity");
       if constexpr (kAdaptive)
-        return pass(nullptr, force, terms..., VelocityDivergence{{}, true, false, {}});
+        return pass(nullptr, force, terms..., VelocityDivergence{{}, kAdaptive, false, {}});
       else
         return pass(nullptr, force, terms...);
     }

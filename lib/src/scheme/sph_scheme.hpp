@@ -10,6 +10,7 @@
 #include <memory>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "scheme/force_pass.hpp"
@@ -77,7 +78,13 @@ class SphScheme final : public Simulation {
   void prepare() override {
     if (!restore_last_pass()) {
       compute_forces();
-      if (switch_) switch_->start_run(context(), pass_->outputs());
+      if (switch_) {
+        // A switch reads div v per particle: the scheme table must pair it
+        // with a pass that keeps it (VelocityDivergence::keep).
+        const PassOutputs out = pass_->outputs();
+        if (out.div_v.size() != s_.size()) throw std::logic_error("a viscosity switch on a pass that keeps no div v");
+        switch_->start_run(context(), out);
+      }
     }
     thermodynamics_due_ = true;
     // The second buffer gets its shape once; from here on each step writes
@@ -340,7 +347,7 @@ class SphScheme final : public Simulation {
   const Rates* predictor_rates_ = &rates_;
   Rates sorted_rates_;
   mutable bool thermodynamics_due_ = true;
-  Fluid fluid_;
+  Fluid fluid_{Kernel::kSupport};
   double time_;
   long step_;
   double predict_dt_ = 0.0;        // dt of the step whose forces are being computed

@@ -65,7 +65,6 @@ void SphScheme<Kernel, Smoothing>::build_fluid(double width) {
   Fluid& f = fluid_;
   build_ghost_layer(s_.x, left_, right_, scene_.xmin, scene_.xmax, width, f.layer);
   const std::size_t total = f.size();
-  f.support = Kernel::kSupport;
   for (auto* field : {&f.v, &f.m, &f.h, &f.inv_h, &f.rho, &f.u, &f.p, &f.cs, &f.omega}) resize_extended(*field, total);
   if (pass_->smoothed_pressure())
     resize_extended(f.p_grad_h, total);
@@ -215,7 +214,7 @@ void SphScheme<Kernel, Smoothing>::smooth_pressure(Fluid& f, std::size_t count) 
 // whose positions are not those of fluid_.
 template <class Kernel, class Smoothing>
 void SphScheme<Kernel, Smoothing>::smoothed_pressure_of(ParticleState& s) const {
-  Fluid f;
+  Fluid f(Kernel::kSupport);
   double h_max = 0.0;
   for (const double h : s.h) h_max = std::max(h_max, h);
   build_ghost_layer(s.x, left_, right_, scene_.xmin, scene_.xmax, Kernel::kSupport * h_max * kGhostMargin, f.layer);

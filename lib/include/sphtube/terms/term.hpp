@@ -37,11 +37,13 @@ namespace sphtube {
 
 // The fluid as the pair pass reads it: left ghosts, the real particles,
 // right ghosts, sorted by x (positions and the ghost map in `layer`).
-// Ghosts copy their source particle, velocity mirrored in a wall.
+// Ghosts copy their source particle, velocity mirrored in a wall. Built
+// for one kernel: a Fluid without its support would find no pairs.
 struct Fluid {
+  explicit Fluid(double kernel_support) noexcept : support(kernel_support) {}
   GhostLayer layer;
   std::vector<double> v, m, h, inv_h, rho, u, p, cs, omega;
-  double support = 0.0;  // the kernel's support in units of h
+  double support;  // the kernel's support in units of h
   // The pressure-energy force's grad-h term G (pressure_energy_force.hpp);
   // empty for every other force. p is then its smoothed pressure.
   std::vector<double> p_grad_h;
