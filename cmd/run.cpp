@@ -2,11 +2,9 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
-#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
@@ -57,41 +55,6 @@ class ProgressBar {
   double t_start_, t_end_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point last_{};
-};
-
-// The signal that asked the run to stop, 0 if none: all a handler may do
-// is set a flag, which the driver reads between steps.
-volatile std::sig_atomic_t stop_signal = 0;
-
-extern "C" void request_stop(int signal) { stop_signal = signal; }
-
-// SIGINT, SIGTERM and SIGHUP finish the current step instead of killing the
-// run, so it can write the last completed state and remove its temporary
-// file; a second one kills as before (SA_RESETHAND), for a run stuck in a
-// write. SA_RESTART keeps a signal from failing a write with EINTR. A
-// signal ignored when sphtube started (nohup, a shell's background job)
-// stays ignored.
-class StopOnSignals {
- public:
-  StopOnSignals() {
-    struct sigaction action {};
-    action.sa_handler = request_stop;
-    action.sa_flags = SA_RESTART | SA_RESETHAND;
-    sigemptyset(&action.sa_mask);
-    for (std::size_t k = 0; k < kSignals.size(); ++k) {
-      sigaction(kSignals[k], nullptr, &previous_[k]);
-      if (previous_[k].sa_handler != SIG_IGN) sigaction(kSignals[k], &action, nullptr);
-    }
-  }
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
-  ~StopOnSignals() {
-    for (std::size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &previous_[k], nullptr);
-  }
-
- private:
-  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
-  std::array<struct sigaction, kSignals.size()> previous_{};
 };
 
 // Snapshots one run may write with --every: a longer list of output times is
@@ -295,7 +258,9 @@ int cmd_run(const Context& ctx, const Args& args) {
   snapshot.source = std::string("sphtube ") + version();
   snapshot.info.clear();
 
-  const StopOnSignals stop_on_signals;
+  // SIGINT, SIGTERM and SIGHUP finish the current step: the run writes the
+  // last completed state and removes its temporary file.
+  const SignalGuard stop_on_signals;
   auto writer = open_snapshot_writer(output, write_options(vm));
   const long first_step = snapshot.step;
   const std::size_t n = snapshot.particles.size();
@@ -389,15 +354,15 @@ int cmd_run(const Context& ctx, const Args& args) {
     emit(header_of(s, t, step, "failed"), s, last);
     commit();
   };
-  opts.stop_requested = [] { return stop_signal != 0; };
+  opts.stop_requested = [] { return SignalGuard::signal() != 0; };
   const RunReport report = run(*sim, opts);
   bar.finish();
   if (report.interrupted) {
     emit_current("interrupted");
     commit();
     ctx.log->warn("stopped by SIG{} at t = {}, step {}: wrote the last completed step with status = interrupted",
-                  sigabbrev_np(stop_signal), format_double(sim->time()), sim->step_count());
-    return kExitSignalBase + stop_signal;
+                  sigabbrev_np(SignalGuard::signal()), format_double(sim->time()), sim->step_count());
+    return kExitSignalBase + SignalGuard::signal();
   }
   commit();
   const double e_drift = (report.final.energy - report.initial.energy) / std::abs(report.initial.energy);
