@@ -126,13 +126,15 @@ class TableFile {
     text_ += '\n';
     if (text_.size() >= kFlushBytes) flush();
   }
-  void commit() {
+  // Written out and closed, not yet in place: a table that cannot be
+  // written fails the run before any output is renamed into place.
+  void close() {
+    if (!file_) return;
     flush();
-    // Synced before the rename, as the snapshot writers do; a device or
-    // FIFO written directly cannot be.
-    const bool ok = std::fflush(file_) == 0 && (!temp_.renames() || fsync(fileno(file_)) == 0);
-    const bool closed = std::fclose(std::exchange(file_, nullptr)) == 0;
-    if (!ok || !closed) fail();
+    if (!temp_.close_stream(std::exchange(file_, nullptr))) fail();
+  }
+  void commit() {
+    close();
     temp_.commit();
   }
 
@@ -319,7 +321,11 @@ int cmd_run(const Context& ctx, const Args& args) {
     });
   };
   // The output is whole once committed: the checkpoint has done its job.
+  // The tables are closed first, so that a run whose table fails (a full
+  // disk) leaves no output at all, as one whose snapshot fails.
   auto commit = [&] {
+    if (totals) totals->close();
+    if (probes) probes->close();
     writer->commit();
     if (totals) totals->commit();
     if (probes) probes->commit();

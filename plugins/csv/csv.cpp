@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <memory>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "plugin_support.hpp"
@@ -220,12 +221,8 @@ class Writer {
       if (std::fflush(stdout) != 0) fail_io(std::string("cannot write <stdout>: ") + std::strerror(errno));
       return;
     }
-    // A device or FIFO written directly cannot be fsync'ed (EINVAL), and
-    // there is no rename for the data to be on disk before.
-    const bool ok = std::fflush(file_) == 0 && (!temp_->renames() || fsync(fileno(file_)) == 0);
-    const int close_status = std::fclose(file_);
-    file_ = nullptr;
-    if (!ok || close_status != 0) fail_io("cannot write '" + path_ + "': " + std::strerror(errno));
+    if (!temp_->close_stream(std::exchange(file_, nullptr)))
+      fail_io("cannot write '" + path_ + "': " + std::strerror(errno));
     temp_->commit();
   }
 

@@ -149,6 +149,32 @@ TEST_CASE("every command reports a stdout it could not write, with the cause", "
   CHECK(r.err == "sphtube" + kFull);
 }
 
+TEST_CASE("an output file on a full device is an error naming it, and a failed table leaves no output",
+          "[cli][safe-io]") {
+  Scratch s;
+  if (!make_device(s, "full", 7)) {
+    WARN("skipped: making a device node needs root and a file system that allows them");
+    return;
+  }
+  REQUIRE(s.sh("SPHTUBE -q init -n 50 --no-history > in.csv").status == 0);
+  // The snapshot writers fail in a write; the tables (a few rows, inside
+  // stdio's buffer) only when they are flushed and closed at the end.
+  for (const std::string command :
+       {"init -n 50 -o full", "convert in.csv -o full", "run in.csv --t-end 0.01 -o full",
+        "run in.csv --t-end 0.01 -o out.csv --totals full", "run in.csv --t-end 0.01 -o out.csv --probes full --probe 0.5",
+        "run in.csv --t-end 0.01 -o out.csv --totals totals.csv --probes full --probe 0.5"}) {
+    INFO(command);
+    const auto r = s.sh("SPHTUBE -q " + command);
+    CHECK(r.status == 1);
+    const std::string name = command.substr(0, command.find(' '));
+    CHECK(r.err == "sphtube " + name + ": error: cannot write 'full': No space left on device\n");
+    CHECK(is_char_device(s, "full"));
+    CHECK(!std::filesystem::exists(s.path("out.csv")));
+    CHECK(!std::filesystem::exists(s.path("totals.csv")));
+  }
+  CHECK(temporaries(s) == 0);
+}
+
 namespace {
 
 // Starts `command` (a shell line, SPHTUBE the binary) with SIGINT, SIGTERM

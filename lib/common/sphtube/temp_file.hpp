@@ -86,6 +86,17 @@ class TempFile {
   bool renames() const noexcept { return renames_; }
   // Hands the descriptor over (to a stdio FILE); the caller closes it.
   int take_fd() noexcept { return std::exchange(fd_, -1); }
+  // Closes a stdio stream over the descriptor (take_fd()): flushed, and
+  // synced when commit() renames (so that the data is on disk before the
+  // name is; a device or FIFO cannot be synced, EINVAL). false, errno that
+  // of the first step that failed, if any did; the stream is closed either way.
+  bool close_stream(std::FILE* file) const noexcept {
+    const bool ok = std::fflush(file) == 0 && (!renames_ || ::fsync(::fileno(file)) == 0);
+    const int error = errno;
+    const bool closed = std::fclose(file) == 0;
+    if (!ok) errno = error;
+    return ok && closed;
+  }
   // For a library that opens the file by name itself.
   void close_fd() noexcept {
     if (fd_ >= 0) ::close(fd_);
