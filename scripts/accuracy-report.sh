@@ -12,24 +12,13 @@ out=${1:-$top/docs}
 mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# shellcheck source=scripts/sweep-table.sh
+. "$top/scripts/sweep-table.sh"
 
 # The worksheet's scheme on any scene (its frozen ends and equal spacing are
 # the problem's, not the scheme's, and stay the scene's own).
 worksheet="worksheet:sph.force=standard,sph.kernel=m4,sph.h=fixed,sph.eta=5,viscosity.form=worksheet,viscosity.alpha=1"
 worksheet+=",viscosity.beta=1,viscosity.switch=none,viscosity.reconstruction=none,conductivity.form=none,time.courant=0.3,time.courant_speed=sound,time.force=0"
-
-# the named columns of a sweep table, comma-separated, without the header
-columns() {
-  awk -F, -v want="$1" 'NR == 1 {n = split(want, w, " "); for (i = 1; i <= NF; ++i) col[$i] = i; next}
-    {for (k = 1; k <= n; ++k) printf "%s%s", (k > 1 ? "," : ""), $col[w[k]]; print ""}'
-}
-
-# A scene's particles.n (450, the key's default, where the scene sets none)
-scene_n() {
-  local n
-  n=$("$sphtube" init --print-scene "$1" | awk -F' *= *' '$1 == "n" {print $2}')
-  echo "${n:-450}"
-}
 
 scenes=$("$sphtube" init --list | awk '{print $1}')
 {

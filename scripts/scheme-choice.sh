@@ -15,6 +15,8 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 sphtube=${SPHTUBE:-$top/build/bin/sphtube}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# shellcheck source=scripts/sweep-table.sh
+. "$top/scripts/sweep-table.sh"
 
 variants=(
   "scene"
@@ -36,25 +38,18 @@ else
   mapfile -t scenes < <("$sphtube" init --list | awk '$1 != "worksheet" && $1 !~ /^sod-/ {print $1}')
 fi
 
-# The sweep's columns by name: row(FILE) prints, for each run, the fields
-# the tables show, tab-separated, "-" where empty.
-row() {
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
-    function f(name) { return $c[name] == "" ? "-" : $c[name] }
-    { print f("variant") "\t" f("n") "\t" f("ns_per_particle_step") "\t" f("L1_rho") "\t" f("L1_spatial_rho") \
-        "\t" f("L1_p") "\t" f("order_rho") "\t" f("contact_p") "\t" f("contact_u") "\t" f("head_rho") \
-        "\t" f("collision_rho") "\t" f("wall_rho") "\t" f("status") }' "$1"
-}
+# What the tables show of each run, tab-separated, "-" where empty.
+shown="variant n ns_per_particle_step L1_rho L1_spatial_rho L1_p order_rho contact_p contact_u head_rho"
+shown+=" collision_rho wall_rho status"
 
 summary=$tmp/summary.md
 echo "| scene | n | scene L1 rho | least L1 rho | its L1 / scene's | chosen | chosen blip | scene blip | chosen ns / scene ns |" > "$summary"
 echo "|---|---|---|---|---|---|---|---|---|" >> "$summary"
 for scene in "${scenes[@]}"; do
-  n=$("$sphtube" init --print-scene "$scene" | awk -F' *= *' '$1 == "n" {print $2}')
-  [ -n "$n" ] || n=450  # particles.n's default
+  n=$(scene_n "$scene")
   echo "scheme-choice: $scene at $n,$((2 * n))" >&2
   "$sphtube" -q sweep --scene "$scene" --n "$n,$((2 * n))" "${variant_args[@]}" > "$tmp/$scene.csv" || true
-  row "$tmp/$scene.csv" > "$tmp/$scene.tsv"
+  columns "$shown" '\t' - < "$tmp/$scene.csv" > "$tmp/$scene.tsv"
   echo "### $scene"
   echo
   echo "| variant | n | ns/ps | L1 rho | L1 rho spatial | L1 p | order rho | blip p | spike u | head rho | collision rho | wall rho | status |"
