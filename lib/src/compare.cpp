@@ -12,6 +12,7 @@
 #include "sphtube/eos.hpp"
 #include "sphtube/error.hpp"
 #include "sphtube/kernel.hpp"
+#include "sphtube/numbers.hpp"
 #include "sphtube/riemann.hpp"
 #include "sphtube/text.hpp"
 
@@ -42,8 +43,8 @@ Comparison accumulate(const Snapshot& snapshot, std::pair<double, double> window
     ++c.n_window;
   }
   if (c.n_window == 0)
-    throw ConfigError("no particle lies in the window " + std::to_string(window.first) + ":" +
-                      std::to_string(window.second));
+    throw EmptyWindowError("no particle lies in the window " + format_double(window.first) + ":" +
+                           format_double(window.second));
   for (auto& norm : c.norms) {
     norm.l1 /= static_cast<double>(c.n_window);
     norm.l2 = std::sqrt(norm.l2 / static_cast<double>(c.n_window));

@@ -449,17 +449,13 @@ SweepRow run_planned(const SweepRun& run, const std::function<void(const Snapsho
         row.ns_per_particle_step = report.ns_per_particle_step;
       }
     }
+    row.comparison = compare_to_exact(*snapshot, default_window(*snapshot));
+  } catch (const EmptyWindowError& e) {
     // A variant's h can move the default window's edges (a kernel support
     // in from each end's wave) past each other, e.g. a fixed h of 5
     // spacings on leblanc's rarefied side: this run's measurement fails,
-    // the other runs still count. (compare refuses an empty window as the
-    // user's error: a ConfigError, which here ends the sweep.)
-    const auto window = default_window(*snapshot);
-    const auto& x = snapshot->particles.x;
-    if (std::none_of(x.begin(), x.end(), [&](double xi) { return xi >= window.first && xi <= window.second; }))
-      return failed("no particle lies in the default window " + format_double(window.first) + ":" +
-                    format_double(window.second));
-    row.comparison = compare_to_exact(*snapshot, window);
+    // the other runs still count.
+    return failed(e.what());
   } catch (const ConfigError&) {
     throw;
   } catch (const Error& e) {

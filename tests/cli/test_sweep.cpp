@@ -360,5 +360,5 @@ TEST_CASE("sweep records a run whose default window is empty as failed and goes 
   CHECK(contains(r.out, "\nscene,1200,"));
   CHECK(contains(r.out, ",ok\n"));
   CHECK(contains(r.out, "\nworksheet,1200,0,0,0" + std::string(kEmptyCells + 1, ',') +
-                            "failed: no particle lies in the default window "));
+                            "failed: no particle lies in the window "));
 }

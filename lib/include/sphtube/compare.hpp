@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sphtube/contact_metrics.hpp"
+#include "sphtube/error.hpp"
 #include "sphtube/snapshot.hpp"
 
 namespace sphtube {
@@ -34,6 +35,14 @@ struct Comparison {
   // Against the exact Riemann solution: the contact metrics; otherwise
   // each is n/a and contact.why_not says why.
   ContactMetrics contact = no_contact_metrics("not measured");
+};
+
+// No particle lies in the window compared over: the user's error for
+// compare (a ConfigError), a failed run for sweep, where a variant's h can
+// move the default window's edges past each other.
+class EmptyWindowError : public ConfigError {
+ public:
+  using ConfigError::ConfigError;
 };
 
 // The scene's compare.window, or else the domain less the frozen particles,
