@@ -197,13 +197,17 @@ class ForcePassOf final : public ForcePass {
 
   template <std::size_t... I>
   void drain(Halo& halo, std::index_sequence<I...>) {
-    auto add = [&](std::size_t k, typename Halo::Entry& entry) {
+    auto add = [&](std::size_t k, const typename Halo::Entry& entry) {
       rates_[k].merge(entry.rates);
       (std::get<I>(sums_)[k].merge(std::get<I>(entry.sums)), ...);
-      entry = typename Halo::Entry{};
     };
     for (std::size_t d = 0; d < halo.left.size(); ++d) add(halo.lo - 1 - d, halo.left[d]);
     for (std::size_t d = 0; d < halo.right.size(); ++d) add(halo.hi + d, halo.right[d]);
+    // Emptied, not only zeroed: the chunks move with n, and an entry kept
+    // from an earlier pass can name a particle past the end (the last
+    // chunk's, once fewer ghosts make fewer chunks).
+    halo.left.clear();
+    halo.right.clear();
   }
 
   // Per real particle: the rates (frozen particles keep their state), the
