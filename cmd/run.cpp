@@ -107,7 +107,7 @@ class Checkpoint {
 // however it ends.
 class TableFile {
  public:
-  TableFile(const std::string& path, const std::string& header) : temp_(path), text_(header + "\n") {
+  TableFile(const std::string& path, const std::string& header) : path_(path), temp_(path), text_(header + "\n") {
     file_ = fdopen(temp_.take_fd(), "w");
     if (!file_) fail();
   }
@@ -144,9 +144,9 @@ class TableFile {
     if (std::fwrite(text_.data(), 1, text_.size(), file_) != text_.size()) fail();
     text_.clear();
   }
-  [[noreturn]] void fail() const {
-    throw IoError("cannot write '" + temp_.path() + "': " + std::strerror(errno));
-  }
+  // Names the user's path, not the temporary (gone once the run fails).
+  [[noreturn]] void fail() const { throw IoError("cannot write '" + path_ + "': " + std::strerror(errno)); }
+  std::string path_;
   TempFile temp_;
   std::FILE* file_ = nullptr;
   std::string text_;

@@ -17,10 +17,10 @@ columns() {
 }
 
 # scene_n SCENE: the scene's particles.n (450, the key's default, where the
-# scene sets none)
+# scene sets none); fails with init when SCENE is no scene
 scene_n() {
   local n
   # shellcheck disable=SC2154  # $sphtube: the sourcing script's
-  n=$("$sphtube" init --print-scene "$1" | awk -F' *= *' '$1 == "n" {print $2}')
+  n=$("$sphtube" init --print-scene "$1" | awk -F' *= *' '$1 == "n" {print $2}') || return
   echo "${n:-450}"
 }

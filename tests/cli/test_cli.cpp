@@ -231,6 +231,11 @@ TEST_CASE("compare --max-l1 gates scripts", "[cli]") {
   CHECK(r.err.find("L1(rho)") != std::string::npos);
   CHECK(s.sh("SPHTUBE compare f.csv --max-l1 density=1").status == 2);
   CHECK(s.sh("SPHTUBE compare f.csv --window 0.5:0.2").status == 2);
+  // A window beyond the tube holds no particle: the scene's error, its
+  // edges as given.
+  const auto empty = s.sh("SPHTUBE compare f.csv --window 5:6");
+  CHECK(empty.status == 1);
+  CHECK(empty.err == "sphtube compare: error: no particle lies in the window 5:6\n");
 }
 
 TEST_CASE("an unphysical run stops with step, time and particle and keeps the last good snapshot", "[cli]") {

@@ -175,6 +175,20 @@ TEST_CASE("an output file on a full device is an error naming it, and a failed t
   CHECK(temporaries(s) == 0);
 }
 
+TEST_CASE("a table that outgrows the file size limit names the file asked for, not its temporary",
+          "[cli][safe-io]") {
+  Scratch s;
+  REQUIRE(s.sh("SPHTUBE -q init -n 50 --no-history > in.csv").status == 0);
+  // ulimit -f 1: no file past 1 kB, and with SIGXFSZ ignored a write past
+  // it fails with EFBIG. The snapshot goes to /dev/null; the totals (a row
+  // per step, about 100 steps) outgrow the limit when they are flushed.
+  const auto r = s.sh("trap '' XFSZ; ulimit -f 1; SPHTUBE -q run in.csv -o /dev/null --totals totals.csv");
+  CHECK(r.status == 1);
+  CHECK(r.err == "sphtube run: error: cannot write 'totals.csv': File too large\n");
+  CHECK(!std::filesystem::exists(s.path("totals.csv")));
+  CHECK(temporaries(s) == 0);
+}
+
 namespace {
 
 // Starts `command` (a shell line, SPHTUBE the binary) with SIGINT, SIGTERM

@@ -67,10 +67,15 @@ class SphScheme final : public Simulation {
       if (!(s_.x[i] >= s_.x[i - 1])) throw InputError("snapshot", i + 1, "particles are not sorted by x");
     rates_.resize(n);
     pass_->init(s_);
-    if (switch_)
+    if (switch_) {
+      // A switch reads div v per particle, on a new run and a restart
+      // alike: the scheme table must pair it with a pass that keeps it
+      // (VelocityDivergence::keep), which init() sized.
+      if (pass_->outputs().div_v.size() != n) throw std::logic_error("a viscosity switch on a pass that keeps no div v");
       switch_->init(s_);
-    else
+    } else {
       s_.alpha.clear();  // another scheme's: no pair reads it
+    }
   }
 
   // A restart takes the last pass of the run it continues; a new run (or
@@ -78,13 +83,7 @@ class SphScheme final : public Simulation {
   void prepare() override {
     if (!restore_last_pass()) {
       compute_forces();
-      if (switch_) {
-        // A switch reads div v per particle: the scheme table must pair it
-        // with a pass that keeps it (VelocityDivergence::keep).
-        const PassOutputs out = pass_->outputs();
-        if (out.div_v.size() != s_.size()) throw std::logic_error("a viscosity switch on a pass that keeps no div v");
-        switch_->start_run(context(), out);
-      }
+      if (switch_) switch_->start_run(context(), pass_->outputs());
     }
     thermodynamics_due_ = true;
     // The second buffer gets its shape once; from here on each step writes
