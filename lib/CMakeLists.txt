@@ -40,8 +40,15 @@ endforeach()
 # Variable-location tracking for the debugger is a fifth of these files'
 # compile time (measured on the M4 file at -O2 -g: 76 s with it, 62 s
 # without); it does not change the code, and line tables and symbols for
-# profiling stay.
-set_source_files_properties(${sphtube_scheme_sources} PROPERTIES COMPILE_OPTIONS -fno-var-tracking-assignments)
+# profiling stay. -fno-trapping-math: GCC may then evaluate both sides of a
+# kernel's `q < 1` branch in a loop and select, which is what lets it
+# vectorise the banded density sums (summation_density.hpp); the project
+# never unmasks a floating-point trap, and IEEE results do not change.
+# -ffp-contract=off: those sums have an x86-64-v3 clone, and with it GCC
+# would fuse multiplies and adds there and nowhere else, so that the bits
+# would depend on the processor.
+set_source_files_properties(${sphtube_scheme_sources} PROPERTIES COMPILE_OPTIONS
+                            "-fno-var-tracking-assignments;-fno-trapping-math;-ffp-contract=off")
 
 # The built-in scenes, for the same reason: scenes/index names them in
 # `init --list` order with their summaries, and each is the text of

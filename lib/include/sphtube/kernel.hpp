@@ -40,22 +40,19 @@ struct KernelM4 {
   static constexpr double kEtaDefault = 1.2;  // h = 1.2 m / rho, Price (2012) sect. 2.1.6
 
   // f(q) = 1 - 3/2 q^2 + 3/4 q^3 (q < 1); 1/4 (2 - q)^3 (1 <= q < 2)
-  static double f(double q) noexcept {
-    if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return 0.25 * t * t * t;
-    }
-    return 0.0;
-  }
+  static double f(double q) noexcept { return q < 1.0 ? f_inner(q) : q < 2.0 ? f_outer(q) : 0.0; }
   // df/dq = -3 q + 9/4 q^2 (q < 1); -3/4 (2 - q)^2 (1 <= q < 2)
-  static double df(double q) noexcept {
-    if (q < 1.0) return q * (-3.0 + 2.25 * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -0.75 * t * t;
-    }
-    return 0.0;
+  static double df(double q) noexcept { return q < 1.0 ? df_inner(q) : q < 2.0 ? df_outer(q) : 0.0; }
+  // The pieces, for a loop that knows which one applies (summation_density.hpp).
+  static double f_inner(double q) noexcept { return 1.0 - 1.5 * q * q + 0.75 * q * q * q; }
+  static double f_outer(double q) noexcept {
+    const double t = 2.0 - q;
+    return 0.25 * t * t * t;
+  }
+  static double df_inner(double q) noexcept { return q * (-3.0 + 2.25 * q); }
+  static double df_outer(double q) noexcept {
+    const double t = 2.0 - q;
+    return -0.75 * t * t;
   }
 };
 

@@ -74,8 +74,9 @@ void SphScheme<Kernel, Smoothing>::build_fluid(double width) {
 }
 
 // Density (and h) of every moving particle by summation over the fluid.
-// Returns the largest h. Dynamic chunks: gas at rest keeps its h and takes
-// one density sum, a shock's particles take two or three.
+// Returns the largest h. The first sums, at the predicted h, block by
+// block and banded (summation_density.hpp); from them gas at rest keeps
+// its h with no other sum, a shock's particles take one or two more.
 template <class Kernel, class Smoothing>
 double SphScheme<Kernel, Smoothing>::compute_density() {
   const auto [first, last] = moving_range();
@@ -83,18 +84,27 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
     double h_max = 0.0;
     std::size_t failed = kNoParticle;  // the first particle whose h did not converge
   };
-  const Result result = threads_.parallel_reduce<Schedule::kDynamic>(
-      first, last, Result{},
-      [&](std::size_t i, Result& r) __attribute__((always_inline)) {
-        const DensityResult d = smoothing_.solve(fluid_, fluid_.real(i), s_.h[i], s_.m[i]);
-        if (!d.ok) {
-          r.failed = std::min(r.failed, i);
-          return;
+  constexpr std::size_t kB = kDensityBlock;
+  const std::size_t blocks = (last - first + kB - 1) / kB;
+  const Result result = threads_.parallel_reduce(
+      0, blocks, Result{},
+      [&](std::size_t block, Result& r) {
+        const std::size_t i0 = first + block * kB, i1 = std::min(last, i0 + kB);
+        typename Smoothing::BlockSums sums;
+        const bool banded = i1 - i0 == kB && Smoothing::block_sums(fluid_, fluid_.real(i0), &s_.h[i0], sums);
+        for (std::size_t i = i0; i < i1; ++i) {
+          const std::size_t k = fluid_.real(i);
+          const DensityResult d = banded ? smoothing_.solve(fluid_, k, s_.h[i], s_.m[i], sums[i - i0])
+                                         : smoothing_.solve(fluid_, k, s_.h[i], s_.m[i]);
+          if (!d.ok) {
+            r.failed = std::min(r.failed, i);
+            continue;
+          }
+          s_.h[i] = d.h;
+          s_.rho[i] = d.rho;
+          s_.omega[i] = d.omega;
+          r.h_max = std::max(r.h_max, d.h);
         }
-        s_.h[i] = d.h;
-        s_.rho[i] = d.rho;
-        s_.omega[i] = d.omega;
-        r.h_max = std::max(r.h_max, d.h);
       },
       [](Result a, Result b) { return Result{std::max(a.h_max, b.h_max), std::min(a.failed, b.failed)}; });
   if (result.failed != kNoParticle)

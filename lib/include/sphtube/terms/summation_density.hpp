@@ -44,6 +44,114 @@ template <class Kernel, class... Weights>
   return out;
 }
 
+// Particles per block of banded_kernel_sums.
+inline constexpr std::size_t kDensityBlock = 32;
+
+// A kernel of two polynomial pieces, q < 1 and 1 <= q < support, that
+// names them (kernel.hpp), so that a loop that knows which applies
+// evaluates that one alone.
+template <class Kernel>
+concept TwoPieceKernel = requires(double q) {
+  Kernel::f_inner(q);
+  Kernel::f_outer(q);
+  Kernel::df_inner(q);
+  Kernel::df_outer(q);
+};
+
+// The sums of kernel_sums, each at its own h (h[b] for extended particle
+// k0 + b), for the kDensityBlock consecutive particles from k0; out[b][c]
+// for weight c. Banded (issue 10): in sorted order a particle's neighbours
+// are the next and the previous few, so the loops run over the offsets
+// d = 1, 2, ... on each side until no particle of the block has a
+// neighbour at d, and within each over the block's particles, a neighbour
+// beyond a particle's support masked to zero instead of ending a scan. The
+// inner loops have a fixed trip count and no branch, and GCC vectorises
+// them (-fopt-info-vec). Where every particle's neighbour at an offset
+// lies in one piece of a two-piece kernel (on a lattice of M4 at eta = 1.2,
+// offset 1 in the inner piece and 2 in the outer), only that piece is
+// evaluated. Each particle adds the same terms in the same order as
+// kernel_sums does (itself, the right neighbours outwards, then the left
+// ones; a masked term adds +0.0 to a positive sum), with the same
+// expressions, so the results are the same to the bit.
+// Returns false, with `out` unspecified, when an offset it must look at
+// lies past either end of the extended arrays.
+template <class Kernel, class... Weights>
+[[gnu::always_inline]] inline bool banded_kernel_sums(
+    const Fluid& f, std::size_t k0, const double* h,
+    std::array<std::array<std::pair<double, double>, sizeof...(Weights)>, kDensityBlock>& out,
+    Weights... weights) {
+  constexpr std::size_t kB = kDensityBlock, kCount = sizeof...(Weights);
+  const std::size_t n = f.layer.x.size();
+  const double* x = f.layer.x.data();
+  if (k0 + kB > n) return false;
+  std::array<double, kB> xk, inv_h, radius, r, q;
+  for (std::size_t b = 0; b < kB; ++b) {
+    xk[b] = x[k0 + b];
+    inv_h[b] = 1.0 / h[b];
+    radius[b] = Kernel::kSupport * h[b];
+  }
+  std::array<std::array<double, kB>, kCount> sum_f, sum_g;
+  for (std::size_t b = 0; b < kB; ++b) {
+    std::size_t c = 0;
+    ((sum_f[c][b] = sum_g[c][b] = weights(k0 + b) * Kernel::f(0.0), ++c), ...);
+  }
+  // Adds w and g = w + q f' of the neighbour j = k0 + b + shift of each b.
+  auto add = [&]<std::size_t... C>(std::ptrdiff_t shift, auto kernel, std::index_sequence<C...>)
+                 __attribute__((always_inline)) {
+    for (std::size_t b = 0; b < kB; ++b) {
+      const auto [w, g] = kernel(b);
+      const std::size_t j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k0 + b) + shift);
+      ((sum_f[C][b] += weights(j) * w, sum_g[C][b] += weights(j) * g), ...);
+    }
+  };
+  // One side, d = 1, 2, ...: false if it would look past the arrays' end.
+  auto side = [&](bool right) __attribute__((always_inline)) {
+    for (std::size_t d = 1;; ++d) {
+      if (right ? k0 + kB - 1 + d >= n : d > k0) return false;
+      const double* x_d = right ? x + k0 + d : x + k0 - d;
+      std::size_t inside = 0, inner = 0, within = 0;
+      for (std::size_t b = 0; b < kB; ++b) {
+        // r < radius is kernel_sums' test of a neighbour, whatever q rounds to.
+        r[b] = right ? x_d[b] - xk[b] : xk[b] - x_d[b];
+        q[b] = r[b] * inv_h[b];
+        inside += r[b] < radius[b];
+        inner += q[b] < 1.0;
+        within += q[b] < Kernel::kSupport;
+      }
+      if (inside == 0) return true;
+      const std::ptrdiff_t shift = right ? static_cast<std::ptrdiff_t>(d) : -static_cast<std::ptrdiff_t>(d);
+      constexpr auto seq = std::make_index_sequence<kCount>{};
+      if constexpr (TwoPieceKernel<Kernel>) {
+        if (inside == kB && inner == kB) {
+          add(shift, [&](std::size_t b) __attribute__((always_inline)) {
+            const double w = Kernel::f_inner(q[b]);
+            return std::pair{w, w + q[b] * Kernel::df_inner(q[b])};
+          }, seq);
+          continue;
+        }
+        if (inside == kB && inner == 0 && within == kB) {
+          add(shift, [&](std::size_t b) __attribute__((always_inline)) {
+            const double w = Kernel::f_outer(q[b]);
+            return std::pair{w, w + q[b] * Kernel::df_outer(q[b])};
+          }, seq);
+          continue;
+        }
+      }
+      add(shift, [&](std::size_t b) __attribute__((always_inline)) {
+        const bool in = r[b] < radius[b];
+        const double w = in ? Kernel::f(q[b]) : 0.0;
+        return std::pair{w, in ? w + q[b] * Kernel::df(q[b]) : 0.0};
+      }, seq);
+    }
+  };
+  if (!side(true) || !side(false)) return false;
+  for (std::size_t b = 0; b < kB; ++b) {
+    const double scale = Kernel::kSigma * inv_h[b];
+    for (std::size_t c = 0; c < kCount; ++c) out[b][c] = {scale * sum_f[c][b], -scale * inv_h[b] * sum_g[c][b]};
+  }
+  return true;
+}
+
 template <class Kernel, class Weight>
 [[gnu::always_inline]] inline std::pair<double, double> kernel_sum(const Fluid& f, std::size_t k, double h,
                                                                   Weight weight) {
@@ -66,11 +174,59 @@ struct DensityResult {
   bool ok;  // false: h did not converge, or Omega <= 0 (which would flip the pressure force)
 };
 
+// The first sums of a block of particles, each at its own h: the
+// smoothings' common part. The scheme takes them banded for whole blocks
+// (banded_kernel_sums) and hands each particle's to solve().
+template <class Kernel, bool kByNumber>
+struct SmoothingSums {
+  // By number: the number density's sums and, in the same scan, the mass
+  // density's at the same h.
+  static constexpr std::size_t kCount = kByNumber ? 2 : 1;
+  using Sums = std::array<std::pair<double, double>, kCount>;
+  using BlockSums = std::array<Sums, kDensityBlock>;
+
+  template <class Fn>
+  [[gnu::always_inline]] static auto with_weights(const Fluid& f, Fn fn) {
+    auto mass = [&f](std::size_t j) { return f.m[j]; };
+    if constexpr (kByNumber)
+      return fn([](std::size_t) { return 1.0; }, mass);
+    else
+      return fn(mass);
+  }
+  [[gnu::always_inline]] static Sums sums(const Fluid& f, std::size_t k, double h) {
+    return with_weights(f, [&](auto... w) { return kernel_sums<Kernel>(f, k, h, w...); });
+  }
+  // false: the block is too near an end of the arrays (banded_kernel_sums),
+  // or the processor has no AVX2. Two versions, the one the processor can
+  // run chosen when the program starts (GCC's function multiversioning), so
+  // that the Debian package stays baseline x86-64: on x86-64-v3 (AVX2, four
+  // doubles a vector) the banded sums; on the baseline (SSE2, two) none,
+  // the scalar scan being as fast there (docs/BENCHMARKS.md). The schemes
+  // are compiled with -ffp-contract=off, so that the v3 code fuses no
+  // multiply and add and gives the scalar scan's bits (lib/CMakeLists.txt).
+  [[gnu::target("default")]] static bool block_sums(const Fluid&, std::size_t, const double*, BlockSums&) {
+    return false;
+  }
+  [[gnu::target("arch=x86-64-v3"), gnu::flatten]] static bool block_sums(const Fluid& f, std::size_t k0,
+                                                                         const double* h, BlockSums& out) {
+    return with_weights(f, [&](auto... w) { return banded_kernel_sums<Kernel>(f, k0, h, out, w...); });
+  }
+};
+
 template <class Kernel>
 struct FixedSmoothing {
   static constexpr bool kAdaptive = false;
-  [[gnu::flatten]] DensityResult solve(const Fluid& f, std::size_t k, double h, double) const {
-    return {h, density_sum<Kernel>(f, k, h).first, 1.0, true};
+  using Sums = SmoothingSums<Kernel, false>::Sums;
+  using BlockSums = SmoothingSums<Kernel, false>::BlockSums;
+  static bool block_sums(const Fluid& f, std::size_t k0, const double* h, BlockSums& out) {
+    return SmoothingSums<Kernel, false>::block_sums(f, k0, h, out);
+  }
+  [[gnu::flatten]] DensityResult solve(const Fluid& f, std::size_t k, double h, double m) const {
+    return solve(f, k, h, m, SmoothingSums<Kernel, false>::sums(f, k, h));
+  }
+  // With the sums at h already taken.
+  DensityResult solve(const Fluid&, std::size_t, double h, double, const Sums& at_h) const {
+    return {h, at_h[0].first, 1.0, true};
   }
 };
 
@@ -84,6 +240,12 @@ struct FixedSmoothing {
 // other scheme carries no trace of it.
 template <class Kernel, bool kByNumber = false>
 struct AdaptiveSmoothing {
+  using Base = SmoothingSums<Kernel, kByNumber>;
+  using Sums = Base::Sums;
+  using BlockSums = Base::BlockSums;
+  static bool block_sums(const Fluid& f, std::size_t k0, const double* h, BlockSums& out) {
+    return Base::block_sums(f, k0, h, out);
+  }
   static constexpr bool kAdaptive = true;
   // From the predicted h nearly every particle needs one sum (1.02 per
   // particle-step on Sod, n = 1800); a shock takes two or three.
@@ -92,16 +254,12 @@ struct AdaptiveSmoothing {
   double linear_tolerance;  // sqrt of the scene's h tolerance: see below
 
   [[gnu::flatten]] DensityResult solve(const Fluid& f, std::size_t k, double h, double m) const {
-    auto mass = [&f](std::size_t j) { return f.m[j]; };
-    for (int it = 0; it < kMaxNewtonIterations; ++it) {
-      // By number: the number density's sums and, in the same scan, the
-      // mass density's at the same h.
-      const auto sums = [&] {
-        if constexpr (kByNumber)
-          return kernel_sums<Kernel>(f, k, h, [](std::size_t) { return 1.0; }, mass);
-        else
-          return kernel_sums<Kernel>(f, k, h, mass);
-      }();
+    return solve(f, k, h, m, Base::sums(f, k, h));
+  }
+
+  // With the first iteration's sums, at h, already taken.
+  [[gnu::flatten]] DensityResult solve(const Fluid& f, std::size_t k, double h, double m, Sums sums) const {
+    for (int it = 1;; ++it) {
       const auto [y_sum, dy_dh] = sums[0];
       const double h_new = newton_step(h, kByNumber ? 1.0 : m, y_sum, dy_dh);
       const double dh = h_new - h;
@@ -122,8 +280,9 @@ struct AdaptiveSmoothing {
         }
       }
       h = h_new;
+      if (it == kMaxNewtonIterations) return {h, 0.0, 0.0, false};
+      sums = Base::sums(f, k, h);
     }
-    return {h, 0.0, 0.0, false};
   }
 
   // The Newton step of y_sum(h) = eta w / h, w the particle's own weight

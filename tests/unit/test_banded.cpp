@@ -1,0 +1,98 @@
+// The banded density sums against the particle-by-particle scan they
+// replace: the same bits for every kernel, on particles whose spacing jumps
+// eightfold (so that a band is wide on one side of the jump and narrow on
+// the other) and whose h wanders. Compiled with the schemes' options
+// (tests/CMakeLists.txt), so that these are the vectorised loops. They
+// run on x86-64-v3 (AVX2) alone: elsewhere every block is refused.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstddef>
+
+#include "sphtube/kernel.hpp"
+#include "sphtube/terms/summation_density.hpp"
+
+using namespace sphtube;
+
+namespace {
+
+constexpr std::size_t kParticles = 240;
+
+// Spacing 0.01 left of x = 0 and 0.08 right of it, each position moved by
+// up to `jitter` of its spacing; masses within 20% of 0.01;
+// h = eta dx (1 + wobble sin k).
+template <class Kernel>
+Fluid make_jump(double jitter, double wobble) {
+  Fluid f(Kernel::kSupport);
+  double x = -1.0;
+  for (std::size_t k = 0; k < kParticles; ++k) {
+    const double dx = k < kParticles / 2 ? 0.01 : 0.08;
+    const double kd = static_cast<double>(k);
+    f.layer.x.push_back(x + jitter * dx * std::sin(3.7 * kd));
+    f.m.push_back(0.01 * (1.0 + 0.2 * std::cos(1.3 * kd)));
+    f.h.push_back(Kernel::kEtaDefault * dx * (1.0 + wobble * std::sin(kd)));
+    x += dx;
+  }
+  f.layer.first_real = 0;
+  f.layer.n_real = kParticles;
+  return f;
+}
+
+template <class Kernel, bool kByNumber>
+void check_banded(const Fluid& f) {
+  using Sums = SmoothingSums<Kernel, kByNumber>;
+  std::size_t banded = 0, widest = 0;
+  for (std::size_t k0 = 0; k0 + kDensityBlock <= kParticles; ++k0) {
+    typename Sums::BlockSums out;
+    if (!Sums::block_sums(f, k0, &f.h[k0], out)) continue;
+    ++banded;
+    for (std::size_t b = 0; b < kDensityBlock; ++b) {
+      const std::size_t k = k0 + b;
+      const auto scan = Sums::sums(f, k, f.h[k]);
+      std::size_t band = 0;
+      for (std::size_t j = 0; j < kParticles; ++j)
+        if (std::abs(f.layer.x[j] - f.layer.x[k]) < Kernel::kSupport * f.h[k]) ++band;
+      widest = std::max(widest, band);
+      for (std::size_t c = 0; c < Sums::kCount; ++c) {
+        INFO("kernel " << Kernel::kName << ", block " << k0 << ", particle " << k << ", sum " << c);
+        CHECK(out[b][c].first == scan[c].first);
+        CHECK(out[b][c].second == scan[c].second);
+      }
+    }
+  }
+  if (!__builtin_cpu_supports("x86-64-v3")) {
+    CHECK(banded == 0);
+    return;
+  }
+  // Blocks whose band would reach past an end are refused: at least the
+  // first and the last; the wide h near the jump makes bands of tens.
+  CHECK(banded > 0);
+  CHECK(banded < kParticles - kDensityBlock - 1);
+  CHECK(widest > 10);
+  typename Sums::BlockSums out;
+  CHECK_FALSE(Sums::block_sums(f, 0, &f.h[0], out));
+  CHECK_FALSE(Sums::block_sums(f, kParticles - kDensityBlock, &f.h[kParticles - kDensityBlock], out));
+}
+
+template <class Kernel>
+void check_both() {
+  // Bands of every width, each offset a mix of the kernel's pieces.
+  const Fluid rough = make_jump<Kernel>(0.1, 0.4);
+  check_banded<Kernel, false>(rough);
+  check_banded<Kernel, true>(rough);
+  // Nearly a lattice on each side of the jump: M4's offsets 1 and 2 each
+  // in one piece for a whole block, which takes that piece's own loop.
+  const Fluid smooth = make_jump<Kernel>(0.01, 0.05);
+  check_banded<Kernel, false>(smooth);
+  check_banded<Kernel, true>(smooth);
+}
+
+}  // namespace
+
+TEST_CASE("banded density sums equal the neighbour scan's to the bit", "[unit][terms]") {
+  check_both<KernelM4>();
+  check_both<KernelM5>();
+  check_both<KernelM6>();
+  check_both<KernelWendlandC2>();
+  check_both<KernelWendlandC4>();
+  check_both<KernelWendlandC6>();
+}
