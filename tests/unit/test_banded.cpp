@@ -54,8 +54,8 @@ void check_banded(const Fluid& f) {
       widest = std::max(widest, band);
       for (std::size_t c = 0; c < Sums::kCount; ++c) {
         INFO("kernel " << Kernel::kName << ", block " << k0 << ", particle " << k << ", sum " << c);
-        CHECK(out[b][c].first == scan[c].first);
-        CHECK(out[b][c].second == scan[c].second);
+        CHECK(out.y[c][b] == scan[c].first);
+        CHECK(out.dy_dh[c][b] == scan[c].second);
       }
     }
   }
@@ -73,6 +73,44 @@ void check_banded(const Fluid& f) {
   CHECK_FALSE(Sums::block_sums(f, kParticles - kDensityBlock, &f.h[kParticles - kDensityBlock], out));
 }
 
+// AdaptiveSmoothing::first_steps against solve(): where a block's first
+// step is final it gives solve()'s result to the bit, and where not,
+// solve() does. A linear tolerance of 5% leaves some of each for h 5% off.
+template <class Kernel, bool kByNumber>
+void check_first_steps(const Fluid& f) {
+  using Rule = AdaptiveSmoothing<Kernel, kByNumber>;
+  const Rule rule{Kernel::kEtaDefault, 0.05};
+  std::size_t final_steps = 0, further = 0;
+  for (std::size_t k0 = 0; k0 + kDensityBlock <= kParticles; k0 += kDensityBlock) {
+    typename Rule::BlockSums sums;
+    for (std::size_t b = 0; b < kDensityBlock; ++b) {
+      const auto scan = SmoothingSums<Kernel, kByNumber>::sums(f, k0 + b, f.h[k0 + b]);
+      for (std::size_t c = 0; c < scan.size(); ++c) {
+        sums.y[c][b] = scan[c].first;
+        sums.dy_dh[c][b] = scan[c].second;
+      }
+    }
+    BlockSteps steps;
+    rule.first_steps(sums, &f.h[k0], &f.m[k0], steps);
+    for (std::size_t b = 0; b < kDensityBlock; ++b) {
+      const std::size_t k = k0 + b;
+      const DensityResult want = rule.solve(f, k, f.h[k], f.m[k]);
+      INFO("kernel " << Kernel::kName << ", particle " << k << ", final " << steps.done[b]);
+      if (steps.done[b] == 0.0) {
+        ++further;
+        continue;
+      }
+      ++final_steps;
+      CHECK(want.ok);
+      CHECK(steps.h[b] == want.h);
+      CHECK(steps.rho[b] == want.rho);
+      CHECK(steps.omega[b] == want.omega);
+    }
+  }
+  CHECK(final_steps > 0);
+  CHECK(further > 0);
+}
+
 template <class Kernel>
 void check_both() {
   // Bands of every width, each offset a mix of the kernel's pieces.
@@ -84,11 +122,13 @@ void check_both() {
   const Fluid smooth = make_jump<Kernel>(0.01, 0.05);
   check_banded<Kernel, false>(smooth);
   check_banded<Kernel, true>(smooth);
+  check_first_steps<Kernel, false>(smooth);
+  check_first_steps<Kernel, true>(smooth);
 }
 
 }  // namespace
 
-TEST_CASE("banded density sums equal the neighbour scan's to the bit", "[unit][terms]") {
+TEST_CASE("banded density sums and first Newton steps equal the scalar solve's to the bit", "[unit][terms]") {
   check_both<KernelM4>();
   check_both<KernelM5>();
   check_both<KernelM6>();

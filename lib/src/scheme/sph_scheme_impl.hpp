@@ -91,11 +91,15 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
       [&](std::size_t block, Result& r) {
         const std::size_t i0 = first + block * kB, i1 = std::min(last, i0 + kB);
         typename Smoothing::BlockSums sums;
+        BlockSteps steps;
         const bool banded = i1 - i0 == kB && Smoothing::block_sums(fluid_, fluid_.real(i0), &s_.h[i0], sums);
+        if (banded) smoothing_.first_steps(sums, &s_.h[i0], &s_.m[i0], steps);
         for (std::size_t i = i0; i < i1; ++i) {
-          const std::size_t k = fluid_.real(i);
-          const DensityResult d = banded ? smoothing_.solve(fluid_, k, s_.h[i], s_.m[i], sums[i - i0])
-                                         : smoothing_.solve(fluid_, k, s_.h[i], s_.m[i]);
+          const std::size_t k = fluid_.real(i), b = i - i0;
+          const DensityResult d =
+              !banded                 ? smoothing_.solve(fluid_, k, s_.h[i], s_.m[i])
+              : steps.done[b] != 0.0 ? DensityResult{steps.h[b], steps.rho[b], steps.omega[b], true}
+                                     : smoothing_.solve(fluid_, k, s_.h[i], s_.m[i], sums.at(b));
           if (!d.ok) {
             r.failed = std::min(r.failed, i);
             continue;

@@ -59,8 +59,7 @@ concept TwoPieceKernel = requires(double q) {
 };
 
 // The sums of kernel_sums, each at its own h (h[b] for extended particle
-// k0 + b), for the kDensityBlock consecutive particles from k0; out[b][c]
-// for weight c. Banded (issue 10): in sorted order a particle's neighbours
+// k0 + b), for the kDensityBlock consecutive particles from k0 (out.at(b)). Banded (issue 10): in sorted order a particle's neighbours
 // are the next and the previous few, so the loops run over the offsets
 // d = 1, 2, ... on each side until no particle of the block has a
 // neighbour at d, and within each over the block's particles, a neighbour
@@ -75,11 +74,21 @@ concept TwoPieceKernel = requires(double q) {
 // expressions, so the results are the same to the bit.
 // Returns false, with `out` unspecified, when an offset it must look at
 // lies past either end of the extended arrays.
+// A block's sums, one array per weight and kind: the layout a vectorised
+// loop over the block reads.
+template <std::size_t kCount>
+struct BlockSumsOf {
+  std::array<std::array<double, kDensityBlock>, kCount> y, dy_dh;  // sum w W and sum w dW/dh, weight c
+  std::array<std::pair<double, double>, kCount> at(std::size_t b) const noexcept {
+    std::array<std::pair<double, double>, kCount> out;
+    for (std::size_t c = 0; c < kCount; ++c) out[c] = {y[c][b], dy_dh[c][b]};
+    return out;
+  }
+};
+
 template <class Kernel, class... Weights>
-[[gnu::always_inline]] inline bool banded_kernel_sums(
-    const Fluid& f, std::size_t k0, const double* h,
-    std::array<std::array<std::pair<double, double>, sizeof...(Weights)>, kDensityBlock>& out,
-    Weights... weights) {
+[[gnu::always_inline]] inline bool banded_kernel_sums(const Fluid& f, std::size_t k0, const double* h,
+                                                      BlockSumsOf<sizeof...(Weights)>& out, Weights... weights) {
   constexpr std::size_t kB = kDensityBlock, kCount = sizeof...(Weights);
   const std::size_t n = f.layer.x.size();
   const double* x = f.layer.x.data();
@@ -145,9 +154,12 @@ template <class Kernel, class... Weights>
     }
   };
   if (!side(true) || !side(false)) return false;
-  for (std::size_t b = 0; b < kB; ++b) {
-    const double scale = Kernel::kSigma * inv_h[b];
-    for (std::size_t c = 0; c < kCount; ++c) out[b][c] = {scale * sum_f[c][b], -scale * inv_h[b] * sum_g[c][b]};
+  for (std::size_t c = 0; c < kCount; ++c) {
+    for (std::size_t b = 0; b < kB; ++b) {
+      const double scale = Kernel::kSigma * inv_h[b];
+      out.y[c][b] = scale * sum_f[c][b];
+      out.dy_dh[c][b] = -scale * inv_h[b] * sum_g[c][b];
+    }
   }
   return true;
 }
@@ -183,7 +195,7 @@ struct SmoothingSums {
   // density's at the same h.
   static constexpr std::size_t kCount = kByNumber ? 2 : 1;
   using Sums = std::array<std::pair<double, double>, kCount>;
-  using BlockSums = std::array<Sums, kDensityBlock>;
+  using BlockSums = BlockSumsOf<kCount>;
 
   template <class Fn>
   [[gnu::always_inline]] static auto with_weights(const Fluid& f, Fn fn) {
@@ -213,11 +225,19 @@ struct SmoothingSums {
   }
 };
 
+// A block's results after the first Newton step, for a vectorised loop:
+// done[b] = 1 where they are final (the step within the tolerance, Omega
+// > 0), else 0 and the particle's solve() goes on from its sums.
+struct BlockSteps {
+  std::array<double, kDensityBlock> h, rho, omega, done;
+};
+
 template <class Kernel>
 struct FixedSmoothing {
   static constexpr bool kAdaptive = false;
   using Sums = SmoothingSums<Kernel, false>::Sums;
   using BlockSums = SmoothingSums<Kernel, false>::BlockSums;
+  using BlockSteps = sphtube::BlockSteps;
   static bool block_sums(const Fluid& f, std::size_t k0, const double* h, BlockSums& out) {
     return SmoothingSums<Kernel, false>::block_sums(f, k0, h, out);
   }
@@ -227,6 +247,15 @@ struct FixedSmoothing {
   // With the sums at h already taken.
   DensityResult solve(const Fluid&, std::size_t, double h, double, const Sums& at_h) const {
     return {h, at_h[0].first, 1.0, true};
+  }
+  // A block's results from its sums (AdaptiveSmoothing::first_steps): all final.
+  void first_steps(const BlockSums& sums, const double* h, const double*, BlockSteps& out) const {
+    for (std::size_t b = 0; b < kDensityBlock; ++b) {
+      out.h[b] = h[b];
+      out.rho[b] = sums.y[0][b];
+      out.omega[b] = 1.0;
+      out.done[b] = 1.0;
+    }
   }
 };
 
@@ -243,6 +272,7 @@ struct AdaptiveSmoothing {
   using Base = SmoothingSums<Kernel, kByNumber>;
   using Sums = Base::Sums;
   using BlockSums = Base::BlockSums;
+  using BlockSteps = sphtube::BlockSteps;
   static bool block_sums(const Fluid& f, std::size_t k0, const double* h, BlockSums& out) {
     return Base::block_sums(f, k0, h, out);
   }
@@ -283,6 +313,40 @@ struct AdaptiveSmoothing {
       if (it == kMaxNewtonIterations) return {h, 0.0, 0.0, false};
       sums = Base::sums(f, k, h);
     }
+  }
+
+  // solve()'s first Newton step for a whole block from its sums, with the
+  // same expressions, so the same bits; out.done[b] = 0 where solve() must
+  // go on (or fail). Vectorised, and in two versions like block_sums.
+  [[gnu::target("default")]] void first_steps(const BlockSums& sums, const double* h, const double* m,
+                                              BlockSteps& out) const {
+    first_steps_of(sums, h, m, out);
+  }
+  [[gnu::target("arch=x86-64-v3")]] void first_steps(const BlockSums& sums, const double* h, const double* m,
+                                                     BlockSteps& out) const {
+    first_steps_of(sums, h, m, out);
+  }
+  // (Into local arrays, copied out after: else GCC at -O2 does not
+  // vectorise a loop that needs a run-time check that out overlaps none
+  // of the inputs.)
+  [[gnu::always_inline]] void first_steps_of(const BlockSums& sums, const double* h, const double* m,
+                                             BlockSteps& out) const {
+    BlockSteps local;
+    for (std::size_t b = 0; b < kDensityBlock; ++b) {
+      const double y_sum = sums.y[0][b], dy_dh = sums.dy_dh[0][b];
+      const double h_new = newton_step(h[b], kByNumber ? 1.0 : m[b], y_sum, dy_dh);
+      const double dh = h_new - h[b];
+      const double y = y_sum + dy_dh * dh;
+      const double omega = 1.0 + h_new / y * dy_dh;
+      local.h[b] = h_new;
+      if constexpr (kByNumber)
+        local.rho[b] = sums.y[1][b] + sums.dy_dh[1][b] * dh;
+      else
+        local.rho[b] = y;
+      local.omega[b] = omega;
+      local.done[b] = std::abs(dh) < linear_tolerance * h[b] && omega > 0.0 ? 1.0 : 0.0;
+    }
+    out = local;
   }
 
   // The Newton step of y_sum(h) = eta w / h, w the particle's own weight
