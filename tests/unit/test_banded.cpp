@@ -17,8 +17,9 @@ namespace {
 
 constexpr std::size_t kParticles = 240;
 
-// Spacing 0.01 left of x = 0 and 0.08 right of it, each position moved by
-// up to `jitter` of its spacing; masses within 20% of 0.01;
+// Spacing 0.01 for the first half of the particles (from x = -1) and 0.08
+// for the second (the jump at x = 0.2), each position moved by up to
+// `jitter` of its spacing; masses within 20% of 0.01;
 // h = eta dx (1 + wobble sin k).
 template <class Kernel>
 Fluid make_jump(double jitter, double wobble) {
@@ -59,7 +60,14 @@ void check_banded(const Fluid& f) {
       }
     }
   }
-  if (!__builtin_cpu_supports("x86-64-v3")) {
+#if SPHTUBE_BANDED_DENSITY
+  const bool v3 = __builtin_cpu_supports("x86-64-v3");
+#else
+  const bool v3 = false;
+#endif
+  if (!v3) {
+    // The scalar scan is all this machine runs, and all there is to check.
+    WARN("not x86-64-v3: the banded sums are not run here");
     CHECK(banded == 0);
     return;
   }
@@ -73,18 +81,18 @@ void check_banded(const Fluid& f) {
   CHECK_FALSE(Sums::block_sums(f, kParticles - kDensityBlock, &f.h[kParticles - kDensityBlock], out));
 }
 
-// AdaptiveSmoothing::first_steps against solve(): where a block's first
-// step is final it gives solve()'s result to the bit, and where not,
-// solve() does. A linear tolerance of 5% leaves some of each for h 5% off.
-template <class Kernel, bool kByNumber>
-void check_first_steps(const Fluid& f) {
-  using Rule = AdaptiveSmoothing<Kernel, kByNumber>;
-  const Rule rule{Kernel::kEtaDefault, 0.05};
+// first_steps and then, where its step is not final, solve() from the same
+// sums (compute_density's way) against solve() alone: the same bits for
+// every particle, whatever the sums. A linear tolerance of 5% leaves some
+// steps final and some not for h 5% off.
+template <class Rule>
+void check_first_steps(const Rule& rule, const Fluid& f, bool expect_further) {
   std::size_t final_steps = 0, further = 0;
   for (std::size_t k0 = 0; k0 + kDensityBlock <= kParticles; k0 += kDensityBlock) {
     typename Rule::BlockSums sums;
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
-      const auto scan = SmoothingSums<Kernel, kByNumber>::sums(f, k0 + b, f.h[k0 + b]);
+      const std::size_t k = k0 + b;
+      const auto scan = Rule::Base::sums(f, k, f.h[k]);
       for (std::size_t c = 0; c < scan.size(); ++c) {
         sums.y[c][b] = scan[c].first;
         sums.dy_dh[c][b] = scan[c].second;
@@ -95,20 +103,19 @@ void check_first_steps(const Fluid& f) {
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
       const std::size_t k = k0 + b;
       const DensityResult want = rule.solve(f, k, f.h[k], f.m[k]);
-      INFO("kernel " << Kernel::kName << ", particle " << k << ", final " << steps.done[b]);
-      if (steps.done[b] == 0.0) {
-        ++further;
-        continue;
-      }
-      ++final_steps;
-      CHECK(want.ok);
-      CHECK(steps.h[b] == want.h);
-      CHECK(steps.rho[b] == want.rho);
-      CHECK(steps.omega[b] == want.omega);
+      const bool done = steps.done[b] != 0.0;
+      (done ? final_steps : further) += 1;
+      const DensityResult got = done ? DensityResult{steps.h[b], steps.rho[b], steps.omega[b], true}
+                                     : rule.solve(f, k, f.h[k], f.m[k], sums.at(b));
+      INFO("particle " << k << ", final " << done);
+      CHECK(got.ok == want.ok);
+      CHECK(got.h == want.h);
+      CHECK(got.rho == want.rho);
+      CHECK(got.omega == want.omega);
     }
   }
   CHECK(final_steps > 0);
-  CHECK(further > 0);
+  CHECK((further > 0) == expect_further);
 }
 
 template <class Kernel>
@@ -122,8 +129,9 @@ void check_both() {
   const Fluid smooth = make_jump<Kernel>(0.01, 0.05);
   check_banded<Kernel, false>(smooth);
   check_banded<Kernel, true>(smooth);
-  check_first_steps<Kernel, false>(smooth);
-  check_first_steps<Kernel, true>(smooth);
+  check_first_steps(AdaptiveSmoothing<Kernel, false>{Kernel::kEtaDefault, 0.05}, smooth, true);
+  check_first_steps(AdaptiveSmoothing<Kernel, true>{Kernel::kEtaDefault, 0.05}, smooth, true);
+  check_first_steps(FixedSmoothing<Kernel>{}, smooth, false);
 }
 
 }  // namespace

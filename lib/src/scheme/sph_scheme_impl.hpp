@@ -88,7 +88,7 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
   const std::size_t blocks = (last - first + kB - 1) / kB;
   const Result result = threads_.parallel_reduce(
       0, blocks, Result{},
-      [&](std::size_t block, Result& r) {
+      [&](std::size_t block, Result& r) __attribute__((always_inline)) {
         const std::size_t i0 = first + block * kB, i1 = std::min(last, i0 + kB);
         typename Smoothing::BlockSums sums;
         BlockSteps steps;

@@ -15,6 +15,15 @@
 #include "sphtube/neighbours.hpp"
 #include "sphtube/terms/term.hpp"
 
+// The banded density sums run on x86-64-v3 alone (SmoothingSums::block_sums):
+// GCC's function multiversioning, and the level's name, exist on x86-64
+// only, and every other architecture takes the scalar scan.
+#if defined(__x86_64__)
+#define SPHTUBE_BANDED_DENSITY 1
+#else
+#define SPHTUBE_BANDED_DENSITY 0
+#endif
+
 namespace sphtube {
 
 // sum_j w_j W(|x_kj|, h) and sum_j w_j dW/dh over the extended arrays, self
@@ -58,22 +67,6 @@ concept TwoPieceKernel = requires(double q) {
   Kernel::df_outer(q);
 };
 
-// The sums of kernel_sums, each at its own h (h[b] for extended particle
-// k0 + b), for the kDensityBlock consecutive particles from k0 (out.at(b)). Banded (issue 10): in sorted order a particle's neighbours
-// are the next and the previous few, so the loops run over the offsets
-// d = 1, 2, ... on each side until no particle of the block has a
-// neighbour at d, and within each over the block's particles, a neighbour
-// beyond a particle's support masked to zero instead of ending a scan. The
-// inner loops have a fixed trip count and no branch, and GCC vectorises
-// them (-fopt-info-vec). Where every particle's neighbour at an offset
-// lies in one piece of a two-piece kernel (on a lattice of M4 at eta = 1.2,
-// offset 1 in the inner piece and 2 in the outer), only that piece is
-// evaluated. Each particle adds the same terms in the same order as
-// kernel_sums does (itself, the right neighbours outwards, then the left
-// ones; a masked term adds +0.0 to a positive sum), with the same
-// expressions, so the results are the same to the bit.
-// Returns false, with `out` unspecified, when an offset it must look at
-// lies past either end of the extended arrays.
 // A block's sums, one array per weight and kind: the layout a vectorised
 // loop over the block reads.
 template <std::size_t kCount>
@@ -86,6 +79,25 @@ struct BlockSumsOf {
   }
 };
 
+// The sums of kernel_sums, each at its own h (h[b] for extended particle
+// k0 + b), for the kDensityBlock consecutive particles from k0
+// (out.at(b)). Banded (issue 10): in sorted order a particle's neighbours
+// are the next and the previous few, so the loops run over the offsets
+// d = 1, 2, ... on each side until no particle of the block has a
+// neighbour at d, and within each over the block's particles, a neighbour
+// beyond a particle's support masked to zero instead of ending a scan. The
+// inner loops have a fixed trip count and no branch, and GCC vectorises
+// them (-fopt-info-vec). Where every particle's neighbour at an offset
+// lies in one piece of a two-piece kernel (on a lattice of M4 at eta = 1.2,
+// offset 1 in the inner piece and 2 in the outer), only that piece is
+// evaluated. Each particle adds the same terms in the same order as
+// kernel_sums does (itself, the right neighbours outwards, then the left
+// ones), with the same expressions, so the results are the same to the
+// bit: a masked term adds +0.0, which changes no sum (a sum of these terms
+// is never -0.0), and masking stands for the scan's end because the
+// extended positions are sorted.
+// Returns false, with `out` unspecified, when an offset it must look at
+// lies past either end of the extended arrays.
 template <class Kernel, class... Weights>
 [[gnu::always_inline]] inline bool banded_kernel_sums(const Fluid& f, std::size_t k0, const double* h,
                                                       BlockSumsOf<sizeof...(Weights)>& out, Weights... weights) {
@@ -209,13 +221,15 @@ struct SmoothingSums {
     return with_weights(f, [&](auto... w) { return kernel_sums<Kernel>(f, k, h, w...); });
   }
   // false: the block is too near an end of the arrays (banded_kernel_sums),
-  // or the processor has no AVX2. Two versions, the one the processor can
-  // run chosen when the program starts (GCC's function multiversioning), so
-  // that the Debian package stays baseline x86-64: on x86-64-v3 (AVX2, four
-  // doubles a vector) the banded sums; on the baseline (SSE2, two) none,
-  // the scalar scan being as fast there (docs/BENCHMARKS.md). The schemes
-  // are compiled with -ffp-contract=off, so that the v3 code fuses no
-  // multiply and add and gives the scalar scan's bits (lib/CMakeLists.txt).
+  // or the processor is not x86-64-v3. Two versions, the one the processor
+  // can run chosen when the program starts (GCC's function
+  // multiversioning), so that the Debian package stays baseline: on
+  // x86-64-v3 (AVX2 and FMA, four doubles a vector) the banded sums; on the
+  // baseline (SSE2, two) and on other architectures none, the scalar scan
+  // being as fast there (docs/BENCHMARKS.md). The schemes are compiled with
+  // -ffp-contract=off, so that the v3 code fuses no multiply and add and
+  // gives the scalar scan's bits (lib/CMakeLists.txt).
+#if SPHTUBE_BANDED_DENSITY
   [[gnu::target("default")]] static bool block_sums(const Fluid&, std::size_t, const double*, BlockSums&) {
     return false;
   }
@@ -223,6 +237,9 @@ struct SmoothingSums {
                                                                          const double* h, BlockSums& out) {
     return with_weights(f, [&](auto... w) { return banded_kernel_sums<Kernel>(f, k0, h, out, w...); });
   }
+#else
+  static bool block_sums(const Fluid&, std::size_t, const double*, BlockSums&) { return false; }
+#endif
 };
 
 // A block's results after the first Newton step, for a vectorised loop:
@@ -234,6 +251,7 @@ struct BlockSteps {
 
 template <class Kernel>
 struct FixedSmoothing {
+  using Base = SmoothingSums<Kernel, false>;
   static constexpr bool kAdaptive = false;
   using Sums = SmoothingSums<Kernel, false>::Sums;
   using BlockSums = SmoothingSums<Kernel, false>::BlockSums;
@@ -318,6 +336,7 @@ struct AdaptiveSmoothing {
   // solve()'s first Newton step for a whole block from its sums, with the
   // same expressions, so the same bits; out.done[b] = 0 where solve() must
   // go on (or fail). Vectorised, and in two versions like block_sums.
+#if SPHTUBE_BANDED_DENSITY
   [[gnu::target("default")]] void first_steps(const BlockSums& sums, const double* h, const double* m,
                                               BlockSteps& out) const {
     first_steps_of(sums, h, m, out);
@@ -326,6 +345,11 @@ struct AdaptiveSmoothing {
                                                      BlockSteps& out) const {
     first_steps_of(sums, h, m, out);
   }
+#else
+  void first_steps(const BlockSums& sums, const double* h, const double* m, BlockSteps& out) const {
+    first_steps_of(sums, h, m, out);
+  }
+#endif
   // (Into local arrays, copied out after: else GCC at -O2 does not
   // vectorise a loop that needs a run-time check that out overlaps none
   // of the inputs.)
