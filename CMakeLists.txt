@@ -35,6 +35,10 @@ set(SPHTUBE_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/${SPHTUBE_PLUGIN_INSTALL_DIR}
 add_library(sphtube_warnings INTERFACE)
 target_compile_options(sphtube_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
 
+# The flags of the files whose loops are vectorised, and of the tests that
+# check them to the bit (lib/CMakeLists.txt says why each is there).
+set(SPHTUBE_VECTOR_FLAGS -fno-trapping-math -ffp-contract=off)
+
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(spdlog REQUIRED)
 

@@ -46,9 +46,9 @@ endforeach()
 # never unmasks a floating-point trap, and IEEE results do not change.
 # -ffp-contract=off: those sums have an x86-64-v3 clone, and with it GCC
 # would fuse multiplies and adds there and nowhere else, so that the bits
-# would depend on the processor.
+# would depend on the processor. (Both are SPHTUBE_VECTOR_FLAGS.)
 set_source_files_properties(${sphtube_scheme_sources} PROPERTIES COMPILE_OPTIONS
-                            "-fno-var-tracking-assignments;-fno-trapping-math;-ffp-contract=off")
+                            "-fno-var-tracking-assignments;${SPHTUBE_VECTOR_FLAGS}")
 
 # The built-in scenes, for the same reason: scenes/index names them in
 # `init --list` order with their summaries, and each is the text of

@@ -46,7 +46,7 @@ add_dependencies(sphtube_tests sphtube sphtube_plugin_netcdf
   sphtube_test_badabi sphtube_test_noentry sphtube_test_badcsv)
 # As the schemes are (lib/CMakeLists.txt), so that the banded sums tested
 # are the vectorised ones.
-set_source_files_properties(unit/test_banded.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(unit/test_banded.cpp PROPERTIES COMPILE_OPTIONS "${SPHTUBE_VECTOR_FLAGS}")
 catch_discover_tests(sphtube_tests)
 
 # The manual pages against the binary they document, and the version that

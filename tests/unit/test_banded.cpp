@@ -5,6 +5,8 @@
 // (tests/CMakeLists.txt), so that these are the vectorised loops. They
 // run on x86-64-v3 (AVX2) alone: elsewhere every block is refused.
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 

@@ -92,7 +92,7 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
         const std::size_t i0 = first + block * kB, i1 = std::min(last, i0 + kB);
         typename Smoothing::BlockSums sums;
         BlockSteps steps;
-        const bool banded = i1 - i0 == kB && Smoothing::block_sums(fluid_, fluid_.real(i0), &s_.h[i0], sums);
+        const bool banded = i1 - i0 == kB && Smoothing::Base::block_sums(fluid_, fluid_.real(i0), &s_.h[i0], sums);
         if (banded) smoothing_.first_steps(sums, &s_.h[i0], &s_.m[i0], steps);
         for (std::size_t i = i0; i < i1; ++i) {
           const std::size_t k = fluid_.real(i), b = i - i0;

@@ -253,14 +253,11 @@ template <class Kernel>
 struct FixedSmoothing {
   using Base = SmoothingSums<Kernel, false>;
   static constexpr bool kAdaptive = false;
-  using Sums = SmoothingSums<Kernel, false>::Sums;
-  using BlockSums = SmoothingSums<Kernel, false>::BlockSums;
+  using Sums = Base::Sums;
+  using BlockSums = Base::BlockSums;
   using BlockSteps = sphtube::BlockSteps;
-  static bool block_sums(const Fluid& f, std::size_t k0, const double* h, BlockSums& out) {
-    return SmoothingSums<Kernel, false>::block_sums(f, k0, h, out);
-  }
   [[gnu::flatten]] DensityResult solve(const Fluid& f, std::size_t k, double h, double m) const {
-    return solve(f, k, h, m, SmoothingSums<Kernel, false>::sums(f, k, h));
+    return solve(f, k, h, m, Base::sums(f, k, h));
   }
   // With the sums at h already taken.
   DensityResult solve(const Fluid&, std::size_t, double h, double, const Sums& at_h) const {
@@ -291,9 +288,6 @@ struct AdaptiveSmoothing {
   using Sums = Base::Sums;
   using BlockSums = Base::BlockSums;
   using BlockSteps = sphtube::BlockSteps;
-  static bool block_sums(const Fluid& f, std::size_t k0, const double* h, BlockSums& out) {
-    return Base::block_sums(f, k0, h, out);
-  }
   static constexpr bool kAdaptive = true;
   // From the predicted h nearly every particle needs one sum (1.02 per
   // particle-step on Sod, n = 1800); a shock takes two or three.
