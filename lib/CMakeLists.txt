@@ -49,6 +49,11 @@ endforeach()
 # would depend on the processor. (Both are SPHTUBE_VECTOR_FLAGS.)
 set_source_files_properties(${sphtube_scheme_sources} PROPERTIES COMPILE_OPTIONS
                             "-fno-var-tracking-assignments;${SPHTUBE_VECTOR_FLAGS}")
+# The step's vectorised blocks likewise, and -fno-math-errno, without which
+# GCC keeps sqrt a call per particle (it would set errno for a negative
+# argument, which nothing here reads).
+set_source_files_properties(src/scheme/step_blocks.cpp PROPERTIES COMPILE_OPTIONS
+                            "${SPHTUBE_VECTOR_FLAGS};-fno-math-errno")
 
 # The built-in scenes, for the same reason: scenes/index names them in
 # `init --list` order with their summaries, and each is the text of
@@ -100,6 +105,7 @@ add_library(sphtube_core STATIC
   src/simulation.cpp
   src/driver.cpp
   src/scheme/thread_pool.cpp
+  src/scheme/step_blocks.cpp
   src/compare.cpp
   src/contact_metrics.cpp
   src/sweep.cpp

@@ -13,6 +13,7 @@ add_executable(sphtube_tests
   unit/test_text.cpp
   unit/test_terms.cpp
   unit/test_banded.cpp
+  unit/test_step_blocks.cpp
   unit/test_threads.cpp
   unit/test_contact_metrics.cpp
   regression/test_conservation.cpp
@@ -45,8 +46,9 @@ target_compile_definitions(sphtube_tests PRIVATE
 add_dependencies(sphtube_tests sphtube sphtube_plugin_netcdf
   sphtube_test_badabi sphtube_test_noentry sphtube_test_badcsv)
 # As the schemes are (lib/CMakeLists.txt), so that the banded sums tested
-# are the vectorised ones.
-set_source_files_properties(unit/test_banded.cpp PROPERTIES COMPILE_OPTIONS "${SPHTUBE_VECTOR_FLAGS}")
+# are the vectorised ones and the scalar references compile alike.
+set_source_files_properties(unit/test_banded.cpp unit/test_step_blocks.cpp PROPERTIES COMPILE_OPTIONS
+                            "${SPHTUBE_VECTOR_FLAGS}")
 catch_discover_tests(sphtube_tests)
 
 # The manual pages against the binary they document, and the version that

@@ -14,22 +14,27 @@
 namespace sphtube {
 
 struct Leapfrog {
+  // A half kick of y by its rate, y + dt/2 dy/dt, and the drift x + dt v:
+  // the expressions of every update below and of their vectorised blocks
+  // (step_blocks.cpp), so that both give the same bits.
+  static double kicked(double y, double rate, double dt) noexcept { return y + 0.5 * dt * rate; }
+  static double drifted(double x, double v, double dt) noexcept { return x + dt * v; }
   // The first kick and the drift of particle i, from the state `from` (and
   // its rates) into `to`: the scheme keeps the state a step starts from.
   static void kick_drift(const ParticleState& from, const Rates& r, ParticleState& to, std::size_t i,
                          double dt) noexcept {
-    to.v[i] = from.v[i] + 0.5 * dt * r.dv_dt[i];
-    to.u[i] = from.u[i] + 0.5 * dt * r.du_dt[i];
-    to.x[i] = from.x[i] + dt * to.v[i];
+    to.v[i] = kicked(from.v[i], r.dv_dt[i], dt);
+    to.u[i] = kicked(from.u[i], r.du_dt[i], dt);
+    to.x[i] = drifted(from.x[i], to.v[i], dt);
   }
   // The second kick, with the rates of the new positions.
   static void kick(ParticleState& s, const Rates& r, std::size_t i, double dt) noexcept {
-    s.v[i] += 0.5 * dt * r.dv_dt[i];
-    s.u[i] += 0.5 * dt * r.du_dt[i];
+    s.v[i] = kicked(s.v[i], r.dv_dt[i], dt);
+    s.u[i] = kicked(s.u[i], r.du_dt[i], dt);
   }
   // What the force evaluation after the drift sees of a half-step value y:
   // y(1/2) + dt/2 dy/dt (dt = 0 before the first step).
-  static double predicted(double y_half, double rate, double dt) noexcept { return y_half + 0.5 * dt * rate; }
+  static double predicted(double y_half, double rate, double dt) noexcept { return kicked(y_half, rate, dt); }
 };
 
 }  // namespace sphtube

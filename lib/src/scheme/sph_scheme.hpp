@@ -16,6 +16,7 @@
 #include "scheme/force_pass.hpp"
 #include "scheme/leapfrog.hpp"
 #include "scheme/parallel.hpp"
+#include "scheme/step_blocks.hpp"
 #include "sphtube/boundary.hpp"
 #include "sphtube/eos.hpp"
 #include "sphtube/error.hpp"
@@ -155,8 +156,9 @@ class SphScheme final : public Simulation {
     // particle's, and a moving one's alpha (its rho, Omega, p and cs are
     // written before they are read).
     const ParticleState& from = previous_;
-    threads_.parallel_for(0, s_.size(), [&](std::size_t i) __attribute__((always_inline)) {
-      if (switch_) s_.alpha[i] = from.alpha[i];
+    // Blocks of moving particles vectorised (step_blocks.hpp), the rest
+    // (frozen particles, the last short block) one by one.
+    auto one = [&](std::size_t i) __attribute__((always_inline)) {
       if (i >= first && i < last) [[likely]] {
         Leapfrog::kick_drift(from, previous_rates_, s_, i, dt);
         if constexpr (Smoothing::kAdaptive)
@@ -171,6 +173,19 @@ class SphScheme final : public Simulation {
       s_.h[i] = from.h[i];
       s_.rho[i] = from.rho[i];
       s_.omega[i] = from.omega[i];
+    };
+    const std::size_t n = s_.size();
+    threads_.parallel_for(0, (n + kStepBlock - 1) / kStepBlock, [&](std::size_t block) __attribute__((always_inline)) {
+      const std::size_t i0 = block * kStepBlock, i1 = std::min(n, i0 + kStepBlock);
+      if (switch_) std::copy(from.alpha.begin() + i0, from.alpha.begin() + i1, s_.alpha.begin() + i0);
+      if (i1 - i0 < kStepBlock || i0 < first || i1 > last) {
+        for (std::size_t i = i0; i < i1; ++i) one(i);
+        return;
+      }
+      const Rates& r = previous_rates_;
+      kick_drift_block({&from.x[i0], &from.v[i0], &from.u[i0], &from.h[i0], &r.dv_dt[i0], &r.du_dt[i0],
+                        Smoothing::kAdaptive ? &r.dh_dt[i0] : nullptr, &s_.x[i0], &s_.v[i0], &s_.u[i0], &s_.h[i0]},
+                       dt);
     });
     boundary_impulse_ += 0.5 * dt * boundary_force_;
     ++step_;
@@ -185,11 +200,23 @@ class SphScheme final : public Simulation {
     // The second kick and the step's validation in one pass. No step reads
     // p and cs of the final u (the force pass takes them at the predicted
     // u), so they are computed when the state is asked for.
+    const std::size_t moving_blocks = (last - first + kStepBlock - 1) / kStepBlock;
     const std::size_t bad = threads_.parallel_reduce(
-        first, last, kNoParticle,
-        [&](std::size_t i, std::size_t& first_bad) __attribute__((always_inline)) {
-          Leapfrog::kick(s_, rates_, i, dt);
-          if (problem(i) != Problem::kNone) first_bad = std::min(first_bad, i);
+        0, moving_blocks, kNoParticle,
+        [&](std::size_t block, std::size_t& first_bad) __attribute__((always_inline)) {
+          // A whole block kicked and checked at once (step_blocks.hpp); the
+          // last, short one kicked here. A block with a bad particle is
+          // searched for it, not kicked again.
+          const std::size_t i0 = first + block * kStepBlock, i1 = std::min(last, i0 + kStepBlock);
+          const bool whole = i1 - i0 == kStepBlock;
+          if (whole && kick_block({&s_.v[i0], &s_.u[i0], &rates_.dv_dt[i0], &rates_.du_dt[i0], &s_.x[i0],
+                                   &s_.rho[i0], x_lowest_, x_highest_},
+                                  dt) == 0.0)
+            return;
+          for (std::size_t i = i0; i < i1; ++i) {
+            if (!whole) Leapfrog::kick(s_, rates_, i, dt);
+            if (problem(i) != Problem::kNone) first_bad = std::min(first_bad, i);
+          }
         },
         [](std::size_t a, std::size_t b) { return std::min(a, b); });
     thermodynamics_due_ = true;

@@ -12,11 +12,17 @@ void SphScheme<Kernel, Smoothing>::wrap_and_sort() {
   struct FirstBad {
     std::size_t not_finite = kNoParticle, unsorted = kNoParticle;
   };
+  // Blocks whose checks all pass (step_blocks.hpp) are done; the first
+  // block, whose check reads no x[-1], and a failing one go one by one.
   const auto [not_finite, unsorted] = threads_.parallel_reduce(
-      0, n, FirstBad{},
-      [&](std::size_t i, FirstBad& bad) __attribute__((always_inline)) {
-        if (!std::isfinite(s_.x[i])) bad.not_finite = std::min(bad.not_finite, i);
-        if (i > 0 && !(s_.x[i] >= s_.x[i - 1])) bad.unsorted = std::min(bad.unsorted, i);
+      0, (n + kStepBlock - 1) / kStepBlock, FirstBad{},
+      [&](std::size_t block, FirstBad& bad) __attribute__((always_inline)) {
+        const std::size_t i0 = block * kStepBlock, i1 = std::min(n, i0 + kStepBlock);
+        if (i0 > 0 && i1 - i0 == kStepBlock && order_block(&s_.x[i0]) == 0.0) return;
+        for (std::size_t i = i0; i < i1; ++i) {
+          if (!std::isfinite(s_.x[i])) bad.not_finite = std::min(bad.not_finite, i);
+          if (i > 0 && !(s_.x[i] >= s_.x[i - 1])) bad.unsorted = std::min(bad.unsorted, i);
+        }
       },
       [](FirstBad a, FirstBad b) {
         return FirstBad{std::min(a.not_finite, b.not_finite), std::min(a.unsorted, b.unsorted)};
@@ -70,7 +76,10 @@ void SphScheme<Kernel, Smoothing>::build_fluid(double width) {
     resize_extended(f.p_grad_h, total);
   else
     f.p_grad_h.clear();
-  for (std::size_t k = 0; k < total; ++k) f.m[k] = s_.m[f.layer.source(k)];
+  const std::size_t first_real = f.layer.first_real, end_real = f.real(s_.size());
+  std::copy(s_.m.begin(), s_.m.end(), f.m.begin() + first_real);
+  for (std::size_t k = 0; k < first_real; ++k) f.m[k] = s_.m[f.layer.source(k)];
+  for (std::size_t k = end_real; k < total; ++k) f.m[k] = s_.m[f.layer.source(k)];
 }
 
 // Density (and h) of every moving particle by summation over the fluid.
@@ -152,26 +161,39 @@ void SphScheme<Kernel, Smoothing>::fill_fluid() {
     f.rho[k] = s_.rho[i];
     f.omega[k] = s_.omega[i];
   };
+  auto one = [&](std::size_t i, std::size_t& first_bad) __attribute__((always_inline)) {
+    const bool moving = i >= first && i < last;
+    const double u = predicted_u(i);
+    if (!(u >= 0.0) || !(s_.rho[i] > 0.0) || !std::isfinite(s_.rho[i])) {
+      first_bad = std::min(first_bad, i);
+      return;
+    }
+    const std::size_t k = f.real(i);
+    f.u[k] = u;
+    // Also for a force that reads the smoothed pressure, which
+    // overwrites them (smooth_pressure): skipping them behind a test
+    // cost 14 instructions per particle-step more on the default
+    // scheme and 7 more on pressure-energy (valgrind, Sod n = 1800,
+    // 2026-12-21), GCC 12 compiling the loop worse.
+    f.p[k] = eos_.pressure(s_.rho[i], u);
+    f.cs[k] = eos_.sound_speed(s_.rho[i], f.p[k]);
+    f.v[k] = moving ? Leapfrog::predicted(s_.v[i], rates.dv_dt[i], predict_dt_) : s_.v[i];
+    copy_smoothing(k, i);
+  };
+  // Blocks of moving particles vectorised (step_blocks.hpp); the rest, and
+  // a block with a bad particle (to name the first), one by one.
+  const std::size_t n = s_.size();
   const std::size_t bad = threads_.parallel_reduce(
-      0, s_.size(), kNoParticle,
-      [&](std::size_t i, std::size_t& first_bad) __attribute__((always_inline)) {
-        const bool moving = i >= first && i < last;
-        const double u = predicted_u(i);
-        if (!(u >= 0.0) || !(s_.rho[i] > 0.0) || !std::isfinite(s_.rho[i])) {
-          first_bad = std::min(first_bad, i);
+      0, (n + kStepBlock - 1) / kStepBlock, kNoParticle,
+      [&](std::size_t block, std::size_t& first_bad) __attribute__((always_inline)) {
+        const std::size_t i0 = block * kStepBlock, i1 = std::min(n, i0 + kStepBlock), k0 = f.real(i0);
+        if (i1 - i0 == kStepBlock && i0 >= first && i1 <= last &&
+            predict_block({&s_.v[i0], &s_.u[i0], &s_.h[i0], &s_.rho[i0], &s_.omega[i0], &rates.dv_dt[i0],
+                           &rates.du_dt[i0], &f.v[k0], &f.u[k0], &f.p[k0], &f.cs[k0], &f.h[k0], &f.inv_h[k0],
+                           &f.rho[k0], &f.omega[k0]},
+                          predict_dt_, eos_.gamma) == 0.0)
           return;
-        }
-        const std::size_t k = f.real(i);
-        f.u[k] = u;
-        // Also for a force that reads the smoothed pressure, which
-        // overwrites them (smooth_pressure): skipping them behind a test
-        // cost 14 instructions per particle-step more on the default
-        // scheme and 7 more on pressure-energy (valgrind, Sod n = 1800,
-        // 2026-12-21), GCC 12 compiling the loop worse.
-        f.p[k] = eos_.pressure(s_.rho[i], u);
-        f.cs[k] = eos_.sound_speed(s_.rho[i], f.p[k]);
-        f.v[k] = moving ? Leapfrog::predicted(s_.v[i], rates.dv_dt[i], predict_dt_) : s_.v[i];
-        copy_smoothing(k, i);
+        for (std::size_t i = i0; i < i1; ++i) one(i, first_bad);
       },
       [](std::size_t a, std::size_t b) { return std::min(a, b); });
   if (bad != kNoParticle) {

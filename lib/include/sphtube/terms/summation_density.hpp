@@ -192,6 +192,12 @@ std::pair<double, double> density_sum(const Fluid& f, std::size_t k, double h) {
 // inside the ghost layer (force_pass.hpp widens the layer by it).
 inline constexpr double kMaxHChange = 1.5;
 
+// The start of a step's density solve, h + dt dh/dt, kept within a Newton
+// step (AdaptiveSmoothing::predict; vectorised in step_blocks.cpp).
+inline double predicted_h(double h, double dt, double dh_dt) noexcept {
+  return std::clamp(h + dt * dh_dt, h / kMaxHChange, h * kMaxHChange);
+}
+
 // What a density solve gives one particle.
 struct DensityResult {
   double h, rho, omega;
@@ -382,9 +388,7 @@ struct AdaptiveSmoothing {
   }
 
   // The start of the next solve, h + dt dh/dt, kept within a Newton step.
-  static double predict(double h, double dt, double dh_dt) noexcept {
-    return std::clamp(h + dt * dh_dt, h / kMaxHChange, h * kMaxHChange);
-  }
+  static double predict(double h, double dt, double dh_dt) noexcept { return predicted_h(h, dt, dh_dt); }
 };
 
 }  // namespace sphtube
