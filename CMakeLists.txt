@@ -69,7 +69,8 @@ if(SPHTUBE_FUZZ)
   # The fuzz targets read and parse, and never run a scheme, which clang 14
   # cannot compile (a lambda capturing a structured binding is C++20 that
   # clang has from version 16): the fuzz build's library leaves the schemes
-  # out. The plugins' -fno-gnu-unique is GCC's alone, and a plugin built
+  # out. The step's blocks (src/scheme/step_blocks.cpp) stay in, and must
+  # build with clang 14, which they do: they include no scheme header. The plugins' -fno-gnu-unique is GCC's alone, and a plugin built
   # with clang's sanitizers leaves their runtime's symbols to the fuzzer
   # binary that dlopens it, which --no-undefined refuses.
   get_target_property(sphtube_core_sources sphtube_core SOURCES)

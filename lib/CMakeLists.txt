@@ -50,8 +50,8 @@ endforeach()
 set_source_files_properties(${sphtube_scheme_sources} PROPERTIES COMPILE_OPTIONS
                             "-fno-var-tracking-assignments;${SPHTUBE_VECTOR_FLAGS}")
 # The step's vectorised blocks likewise, and -fno-math-errno, without which
-# GCC keeps sqrt a call per particle (it would set errno for a negative
-# argument, which nothing here reads).
+# GCC makes sqrt a test and a conditional call (to set errno for a negative
+# argument, which nothing here reads) that keeps the loop scalar.
 set_source_files_properties(src/scheme/step_blocks.cpp PROPERTIES COMPILE_OPTIONS
                             "${SPHTUBE_VECTOR_FLAGS};-fno-math-errno")
 

@@ -2,11 +2,13 @@
 // the scalar updates they stand for: the same bits for every particle, on
 // values spread over many orders of magnitude (so that each rounding
 // shows), and checks that count every kind of bad particle in every lane.
-// On an x86-64-v3 processor these run the AVX2 version, elsewhere the
-// baseline one; both must agree with the scalar code.
+// Every version the processor runs (step_block_versions(): the baseline
+// one, and on x86-64-v3 the AVX2 one) is checked.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cfloat>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -17,7 +19,7 @@
 #include "scheme/leapfrog.hpp"
 #include "scheme/step_blocks.hpp"
 #include "sphtube/eos.hpp"
-#include "sphtube/terms/summation_density.hpp"
+#include "sphtube/terms/h_change.hpp"
 
 using namespace sphtube;
 
@@ -34,9 +36,30 @@ struct Arrays {
   double& operator[](std::size_t b) noexcept { return storage[b + 1]; }
 };
 
-// Bitwise equality, which tells -0.0 from 0.0.
+// Bitwise equality, which tells -0.0 from 0.0. Where doubles are
+// evaluated in wider registers (x87, FLT_EVAL_METHOD 2: i386), GCC 12's C++
+// rounds them to double where it pleases, so the block and the scalar
+// code agree only to a rounding or two there.
 bool same_bits(double a, double b) {
+#if FLT_EVAL_METHOD == 0
   return std::memcmp(&a, &b, sizeof a) == 0;
+#else
+  return a == b || std::abs(a - b) <= 4.0 * DBL_EPSILON * std::max(std::abs(a), std::abs(b));
+#endif
+}
+
+// Runs check(version) for each version, naming it in failures.
+template <class Check>
+void for_each_version(Check check) {
+  const auto versions = step_block_versions();
+  REQUIRE_FALSE(versions.empty());
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  if (versions.size() == 1) WARN("this processor is not x86-64-v3: only the baseline version is checked");
+#endif
+  for (const StepBlockVersion& version : versions) {
+    INFO("version " << version.name);
+    check(version);
+  }
 }
 
 struct Random {
@@ -50,153 +73,160 @@ struct Random {
 }  // namespace
 
 TEST_CASE("the kick and drift blocks give the scalar bits", "[unit][step-blocks]") {
-  Random rnd;
-  for (int trial = 0; trial < 500; ++trial) {
-    Arrays x, v, u, h, dv_dt, du_dt, dh_dt, x_out, v_out, u_out, h_out;
-    for (std::size_t b = 0; b < kB; ++b) {
-      x[b] = rnd.any();
-      v[b] = rnd.any();
-      u[b] = rnd.positive();
-      h[b] = rnd.positive();
-      dv_dt[b] = rnd.any();
-      du_dt[b] = rnd.any();
-      // Some steps that the clamp to kMaxHChange stops, some it does not.
-      dh_dt[b] = rnd.any() * (trial % 3 == 0 ? 1e6 : 1.0);
+  for_each_version([](const StepBlockVersion& version) {
+    Random rnd;
+    for (int trial = 0; trial < 500; ++trial) {
+      Arrays x, v, u, h, dv_dt, du_dt, dh_dt, x_out, v_out, u_out, h_out;
+      for (std::size_t b = 0; b < kB; ++b) {
+        x[b] = rnd.any();
+        v[b] = rnd.any();
+        u[b] = rnd.positive();
+        h[b] = rnd.positive();
+        dv_dt[b] = rnd.any();
+        du_dt[b] = rnd.any();
+        // Some steps that the clamp to kMaxHChange stops, some it does not.
+        dh_dt[b] = rnd.any() * (trial % 3 == 0 ? 1e6 : 1.0);
+      }
+      const double dt = rnd.step();
+      const bool adaptive = trial % 2 == 0;
+      version.kick_drift({x.data(), v.data(), u.data(), h.data(), dv_dt.data(), du_dt.data(),
+                          adaptive ? dh_dt.data() : nullptr, x_out.data(), v_out.data(), u_out.data(), h_out.data()},
+                         dt);
+      for (std::size_t b = 0; b < kB; ++b) {
+        INFO("trial " << trial << ", lane " << b);
+        const double v_half = Leapfrog::kicked(v[b], dv_dt[b], dt);
+        CHECK(same_bits(v_out[b], v_half));
+        CHECK(same_bits(u_out[b], Leapfrog::kicked(u[b], du_dt[b], dt)));
+        CHECK(same_bits(x_out[b], Leapfrog::drifted(x[b], v_half, dt)));
+        CHECK(same_bits(h_out[b], adaptive ? predicted_h(h[b], dt, dh_dt[b]) : h[b]));
+      }
     }
-    const double dt = rnd.step();
-    const bool adaptive = trial % 2 == 0;
-    kick_drift_block({x.data(), v.data(), u.data(), h.data(), dv_dt.data(), du_dt.data(),
-                      adaptive ? dh_dt.data() : nullptr, x_out.data(), v_out.data(), u_out.data(), h_out.data()},
-                     dt);
-    for (std::size_t b = 0; b < kB; ++b) {
-      INFO("trial " << trial << ", lane " << b);
-      const double v_half = Leapfrog::kicked(v[b], dv_dt[b], dt);
-      CHECK(same_bits(v_out[b], v_half));
-      CHECK(same_bits(u_out[b], Leapfrog::kicked(u[b], du_dt[b], dt)));
-      CHECK(same_bits(x_out[b], Leapfrog::drifted(x[b], v_half, dt)));
-      CHECK(same_bits(h_out[b], adaptive ? predicted_h(h[b], dt, dh_dt[b]) : h[b]));
-    }
-  }
+  });
 }
 
 TEST_CASE("the predictor block gives the scalar bits and counts bad particles", "[unit][step-blocks]") {
-  Random rnd;
-  const IdealGas eos{5.0 / 3.0};
-  for (int trial = 0; trial < 500; ++trial) {
-    Arrays v, u, h, rho, omega, dv_dt, du_dt, v_out, u_out, p_out, cs_out, h_out, inv_h_out, rho_out, omega_out;
-    for (std::size_t b = 0; b < kB; ++b) {
-      v[b] = rnd.any();
-      u[b] = rnd.positive();
-      h[b] = rnd.positive();
-      rho[b] = rnd.positive();
-      omega[b] = rnd.positive();
-      dv_dt[b] = rnd.any();
-      // Small enough that the predicted u stays positive.
-      du_dt[b] = 0.5 * u[b] * (rnd.engine() % 2 == 0 ? 1.0 : -1.0);
+  for_each_version([](const StepBlockVersion& version) {
+    Random rnd;
+    const IdealGas eos{5.0 / 3.0};
+    for (int trial = 0; trial < 500; ++trial) {
+      Arrays v, u, h, rho, omega, dv_dt, du_dt, v_out, u_out, p_out, cs_out, h_out, inv_h_out, rho_out, omega_out;
+      for (std::size_t b = 0; b < kB; ++b) {
+        v[b] = rnd.any();
+        u[b] = rnd.positive();
+        h[b] = rnd.positive();
+        rho[b] = rnd.positive();
+        omega[b] = rnd.positive();
+        dv_dt[b] = rnd.any();
+        // Small enough that the predicted u stays positive.
+        du_dt[b] = 0.5 * u[b] * (rnd.engine() % 2 == 0 ? 1.0 : -1.0);
+      }
+      const double dt = std::min(1.0, rnd.step() * 100.0);
+      const PredictBlock block{v.data(),      u.data(),     h.data(),         rho.data(),     omega.data(),
+                               dv_dt.data(),  du_dt.data(), v_out.data(),     u_out.data(),   p_out.data(),
+                               cs_out.data(), h_out.data(), inv_h_out.data(), rho_out.data(), omega_out.data()};
+      CHECK(version.predict(block, dt, eos.gamma) == 0.0);
+      for (std::size_t b = 0; b < kB; ++b) {
+        INFO("trial " << trial << ", lane " << b);
+        const double u_b = Leapfrog::predicted(u[b], du_dt[b], dt);
+        const double p = eos.pressure(rho[b], u_b);
+        CHECK(same_bits(u_out[b], u_b));
+        CHECK(same_bits(p_out[b], p));
+        CHECK(same_bits(cs_out[b], eos.sound_speed(rho[b], p)));
+        CHECK(same_bits(v_out[b], Leapfrog::predicted(v[b], dv_dt[b], dt)));
+        CHECK(same_bits(h_out[b], h[b]));
+        CHECK(same_bits(inv_h_out[b], 1.0 / h[b]));
+        CHECK(same_bits(rho_out[b], rho[b]));
+        CHECK(same_bits(omega_out[b], omega[b]));
+      }
+      // One bad particle, of each kind, in a lane that moves with the trial.
+      const std::size_t lane = static_cast<std::size_t>(trial) % kB;
+      const double u_lane = u[lane], rho_lane = rho[lane];
+      u[lane] = -u_lane;
+      CHECK(version.predict(block, dt, eos.gamma) > 0.0);
+      u[lane] = u_lane;
+      for (const double bad_rho : {0.0, -rho_lane, kInf, kNaN}) {
+        rho[lane] = bad_rho;
+        INFO("rho = " << bad_rho << " in lane " << lane);
+        CHECK(version.predict(block, dt, eos.gamma) > 0.0);
+      }
+      rho[lane] = rho_lane;
+      CHECK(version.predict(block, dt, eos.gamma) == 0.0);
     }
-    const double dt = std::min(1.0, rnd.step() * 100.0);
-    const PredictBlock block{v.data(),     u.data(),      h.data(),     rho.data(),       omega.data(),
-                             dv_dt.data(), du_dt.data(),  v_out.data(), u_out.data(),     p_out.data(),
-                             cs_out.data(), h_out.data(), inv_h_out.data(), rho_out.data(), omega_out.data()};
-    CHECK(predict_block(block, dt, eos.gamma) == 0.0);
-    for (std::size_t b = 0; b < kB; ++b) {
-      INFO("trial " << trial << ", lane " << b);
-      const double u_b = Leapfrog::predicted(u[b], du_dt[b], dt);
-      const double p = eos.pressure(rho[b], u_b);
-      CHECK(same_bits(u_out[b], u_b));
-      CHECK(same_bits(p_out[b], p));
-      CHECK(same_bits(cs_out[b], eos.sound_speed(rho[b], p)));
-      CHECK(same_bits(v_out[b], Leapfrog::predicted(v[b], dv_dt[b], dt)));
-      CHECK(same_bits(h_out[b], h[b]));
-      CHECK(same_bits(inv_h_out[b], 1.0 / h[b]));
-      CHECK(same_bits(rho_out[b], rho[b]));
-      CHECK(same_bits(omega_out[b], omega[b]));
-    }
-    // One bad particle, of each kind, in a lane that moves with the trial.
-    const std::size_t lane = static_cast<std::size_t>(trial) % kB;
-    const double u_lane = u[lane], rho_lane = rho[lane];
-    u[lane] = -u_lane;
-    CHECK(predict_block(block, dt, eos.gamma) > 0.0);
-    u[lane] = u_lane;
-    for (const double bad_rho : {0.0, -rho_lane, kInf, kNaN}) {
-      rho[lane] = bad_rho;
-      INFO("rho = " << bad_rho << " in lane " << lane);
-      CHECK(predict_block(block, dt, eos.gamma) > 0.0);
-    }
-    rho[lane] = rho_lane;
-    CHECK(predict_block(block, dt, eos.gamma) == 0.0);
-  }
+  });
 }
 
 TEST_CASE("the second kick block gives the scalar bits and counts bad particles", "[unit][step-blocks]") {
-  Random rnd;
-  for (int trial = 0; trial < 500; ++trial) {
-    Arrays v, u, dv_dt, du_dt, x, rho, v_kicked, u_kicked;
-    for (std::size_t b = 0; b < kB; ++b) {
-      v[b] = rnd.any();
-      u[b] = rnd.positive();
-      dv_dt[b] = rnd.any();
-      du_dt[b] = 0.5 * u[b] * (rnd.engine() % 2 == 0 ? 1.0 : -1.0);
-      x[b] = rnd.any();
-      rho[b] = rnd.positive();
+  for_each_version([](const StepBlockVersion& version) {
+    Random rnd;
+    for (int trial = 0; trial < 500; ++trial) {
+      Arrays v, u, dv_dt, du_dt, x, rho, v_kicked, u_kicked;
+      for (std::size_t b = 0; b < kB; ++b) {
+        v[b] = rnd.any();
+        u[b] = rnd.positive();
+        dv_dt[b] = rnd.any();
+        du_dt[b] = 0.5 * u[b] * (rnd.engine() % 2 == 0 ? 1.0 : -1.0);
+        x[b] = rnd.any();
+        rho[b] = rnd.positive();
+      }
+      const double dt = std::min(1.0, rnd.step() * 100.0);
+      const bool walls = trial % 2 == 0;
+      const double lowest = walls ? -1e7 : -kInf, highest = walls ? 1e7 : kInf;
+      auto kick = [&](Arrays v_in, Arrays u_in) {
+        v_kicked = v_in;
+        u_kicked = u_in;
+        return version.kick(
+            {v_kicked.data(), u_kicked.data(), dv_dt.data(), du_dt.data(), x.data(), rho.data(), lowest, highest}, dt);
+      };
+      CHECK(kick(v, u) == 0.0);
+      for (std::size_t b = 0; b < kB; ++b) {
+        INFO("trial " << trial << ", lane " << b);
+        CHECK(same_bits(v_kicked[b], Leapfrog::kicked(v[b], dv_dt[b], dt)));
+        CHECK(same_bits(u_kicked[b], Leapfrog::kicked(u[b], du_dt[b], dt)));
+      }
+      const std::size_t lane = static_cast<std::size_t>(trial / 2) % kB;  // walls or none in every lane
+      auto counts_bad = [&](Arrays& field, double value) {
+        const double kept = field[lane];
+        field[lane] = value;
+        INFO("trial " << trial << ", lane " << lane << ", value " << value);
+        CHECK(kick(v, u) > 0.0);
+        field[lane] = kept;
+      };
+      counts_bad(x, kNaN);
+      counts_bad(x, kInf);
+      counts_bad(v, kNaN);
+      counts_bad(v, -kInf);
+      counts_bad(u, -4.0 * u[lane]);  // negative after the kick
+      counts_bad(rho, 0.0);
+      counts_bad(rho, kNaN);
+      counts_bad(rho, kInf);
+      if (walls) {
+        counts_bad(x, -2e7);
+        counts_bad(x, 2e7);
+      }
+      CHECK(kick(v, u) == 0.0);
     }
-    const double dt = std::min(1.0, rnd.step() * 100.0);
-    const bool walls = trial % 2 == 0;
-    const double lowest = walls ? -1e7 : -kInf, highest = walls ? 1e7 : kInf;
-    auto kick = [&](Arrays v_in, Arrays u_in) {
-      v_kicked = v_in;
-      u_kicked = u_in;
-      return kick_block({v_kicked.data(), u_kicked.data(), dv_dt.data(), du_dt.data(), x.data(), rho.data(), lowest,
-                         highest},
-                        dt);
-    };
-    CHECK(kick(v, u) == 0.0);
-    for (std::size_t b = 0; b < kB; ++b) {
-      INFO("trial " << trial << ", lane " << b);
-      CHECK(same_bits(v_kicked[b], Leapfrog::kicked(v[b], dv_dt[b], dt)));
-      CHECK(same_bits(u_kicked[b], Leapfrog::kicked(u[b], du_dt[b], dt)));
-    }
-    const std::size_t lane = static_cast<std::size_t>(trial) % kB;
-    auto counts_bad = [&](Arrays& field, double value) {
-      const double kept = field[lane];
-      field[lane] = value;
-      INFO("trial " << trial << ", lane " << lane << ", value " << value);
-      CHECK(kick(v, u) > 0.0);
-      field[lane] = kept;
-    };
-    counts_bad(x, kNaN);
-    counts_bad(x, kInf);
-    counts_bad(v, kNaN);
-    counts_bad(v, -kInf);
-    counts_bad(u, -4.0 * u[lane]);  // negative after the kick
-    counts_bad(rho, 0.0);
-    counts_bad(rho, kNaN);
-    counts_bad(rho, kInf);
-    if (walls) {
-      counts_bad(x, -2e7);
-      counts_bad(x, 2e7);
-    }
-    CHECK(kick(v, u) == 0.0);
-  }
+  });
 }
 
 TEST_CASE("the order block counts unsorted and non-finite positions", "[unit][step-blocks]") {
-  Random rnd;
-  for (int trial = 0; trial < 200; ++trial) {
-    Arrays x;
-    x.storage[0] = -1e6;
-    for (std::size_t b = 0; b < kB; ++b) x[b] = x.storage[b] + rnd.positive() * (trial % 4 == 0 ? 0.0 : 1.0);
-    CHECK(order_block(x.data()) == 0.0);  // sorted, equal neighbours allowed
-    const std::size_t lane = static_cast<std::size_t>(trial) % kB;
-    const double kept = x[lane];
-    for (const double bad : {kNaN, kInf, std::nextafter(x.storage[lane], -kInf)}) {
-      x[lane] = bad;
-      INFO("trial " << trial << ", lane " << lane << ", x = " << bad);
-      CHECK(order_block(x.data()) > 0.0);
+  for_each_version([](const StepBlockVersion& version) {
+    Random rnd;
+    for (int trial = 0; trial < 200; ++trial) {
+      Arrays x;
+      x.storage[0] = -1e6;
+      for (std::size_t b = 0; b < kB; ++b) x[b] = x.storage[b] + rnd.positive() * (trial % 4 == 0 ? 0.0 : 1.0);
+      CHECK(version.order(x.data()) == 0.0);  // sorted, equal neighbours allowed
+      const std::size_t lane = static_cast<std::size_t>(trial) % kB;
+      const double kept = x[lane];
+      for (const double bad : {kNaN, kInf, std::nextafter(x.storage[lane], -kInf)}) {
+        x[lane] = bad;
+        INFO("trial " << trial << ", lane " << lane << ", x = " << bad);
+        CHECK(version.order(x.data()) > 0.0);
+      }
+      x[lane] = kept;
+      // x[-1] is read: above x[0], the block is out of order.
+      x.storage[0] = std::nextafter(x[0], kInf);
+      CHECK(version.order(x.data()) > 0.0);
     }
-    x[lane] = kept;
-    // x[-1] is read: above x[0], the block is out of order.
-    x.storage[0] = std::nextafter(x[0], kInf);
-    CHECK(order_block(x.data()) > 0.0);
-  }
+  });
 }

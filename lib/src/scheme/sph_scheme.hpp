@@ -183,8 +183,17 @@ class SphScheme final : public Simulation {
         return;
       }
       const Rates& r = previous_rates_;
-      kick_drift_block({&from.x[i0], &from.v[i0], &from.u[i0], &from.h[i0], &r.dv_dt[i0], &r.du_dt[i0],
-                        Smoothing::kAdaptive ? &r.dh_dt[i0] : nullptr, &s_.x[i0], &s_.v[i0], &s_.u[i0], &s_.h[i0]},
+      kick_drift_block({.x = &from.x[i0],
+                        .v = &from.v[i0],
+                        .u = &from.u[i0],
+                        .h = &from.h[i0],
+                        .dv_dt = &r.dv_dt[i0],
+                        .du_dt = &r.du_dt[i0],
+                        .dh_dt = Smoothing::kAdaptive ? &r.dh_dt[i0] : nullptr,
+                        .x_out = &s_.x[i0],
+                        .v_out = &s_.v[i0],
+                        .u_out = &s_.u[i0],
+                        .h_out = &s_.h[i0]},
                        dt);
     });
     boundary_impulse_ += 0.5 * dt * boundary_force_;
@@ -209,8 +218,14 @@ class SphScheme final : public Simulation {
           // searched for it, not kicked again.
           const std::size_t i0 = first + block * kStepBlock, i1 = std::min(last, i0 + kStepBlock);
           const bool whole = i1 - i0 == kStepBlock;
-          if (whole && kick_block({&s_.v[i0], &s_.u[i0], &rates_.dv_dt[i0], &rates_.du_dt[i0], &s_.x[i0],
-                                   &s_.rho[i0], x_lowest_, x_highest_},
+          if (whole && kick_block({.v = &s_.v[i0],
+                                   .u = &s_.u[i0],
+                                   .dv_dt = &rates_.dv_dt[i0],
+                                   .du_dt = &rates_.du_dt[i0],
+                                   .x = &s_.x[i0],
+                                   .rho = &s_.rho[i0],
+                                   .x_lowest = x_lowest_,
+                                   .x_highest = x_highest_},
                                   dt) == 0.0)
             return;
           for (std::size_t i = i0; i < i1; ++i) {

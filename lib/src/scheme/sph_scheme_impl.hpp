@@ -188,9 +188,21 @@ void SphScheme<Kernel, Smoothing>::fill_fluid() {
       [&](std::size_t block, std::size_t& first_bad) __attribute__((always_inline)) {
         const std::size_t i0 = block * kStepBlock, i1 = std::min(n, i0 + kStepBlock), k0 = f.real(i0);
         if (i1 - i0 == kStepBlock && i0 >= first && i1 <= last &&
-            predict_block({&s_.v[i0], &s_.u[i0], &s_.h[i0], &s_.rho[i0], &s_.omega[i0], &rates.dv_dt[i0],
-                           &rates.du_dt[i0], &f.v[k0], &f.u[k0], &f.p[k0], &f.cs[k0], &f.h[k0], &f.inv_h[k0],
-                           &f.rho[k0], &f.omega[k0]},
+            predict_block({.v = &s_.v[i0],
+                           .u = &s_.u[i0],
+                           .h = &s_.h[i0],
+                           .rho = &s_.rho[i0],
+                           .omega = &s_.omega[i0],
+                           .dv_dt = &rates.dv_dt[i0],
+                           .du_dt = &rates.du_dt[i0],
+                           .v_out = &f.v[k0],
+                           .u_out = &f.u[k0],
+                           .p_out = &f.p[k0],
+                           .cs_out = &f.cs[k0],
+                           .h_out = &f.h[k0],
+                           .inv_h_out = &f.inv_h[k0],
+                           .rho_out = &f.rho[k0],
+                           .omega_out = &f.omega[k0]},
                           predict_dt_, eos_.gamma) == 0.0)
           return;
         for (std::size_t i = i0; i < i1; ++i) one(i, first_bad);

@@ -1,20 +1,26 @@
-// The step's per-particle passes over blocks of kStepBlock moving
-// particles: the first kick and the drift, fill_fluid's predictor and
-// equation of state, the second kick, and the checks after each. Each is a
-// loop of fixed length over arrays that cannot overlap, with the checks
-// counted instead of returned from, which GCC vectorises: two lanes in the
-// baseline build, four in an x86-64-v3 version chosen at start-up
-// (step_blocks.cpp). The expressions are the scalar ones (Leapfrog,
-// IdealGas, predicted_h), so the blocks and the scalar loops that take the
-// rest (a block holding a frozen particle, the last, short one) give the
-// same bits. A block's count is 0 if every check passed; otherwise the
-// caller finds the first bad particle with its scalar checks.
+// The step's per-particle passes over blocks of kStepBlock particles: the
+// first kick and the drift, fill_fluid's predictor and equation of state,
+// the second kick with the step's checks, and wrap_and_sort's order
+// check. Each is a loop of fixed length over arrays that cannot overlap,
+// with the checks counted instead of returned from, which GCC vectorises
+// (step_blocks.cpp): built by GCC for x86-64, in a baseline version (two
+// doubles a vector) and an x86-64-v3 one (four), the fastest that the
+// processor runs chosen at the first call. The expressions are the scalar
+// ones (Leapfrog, IdealGas, predicted_h), so the blocks and the scalar
+// loops that take the rest give the same bits. The callers take the scalar
+// loop for a block that holds a frozen particle, for the last, short one,
+// for wrap_and_sort's first (no x[-1]), and again for a block whose count
+// is not 0, to name the first bad particle with their scalar checks.
 #pragma once
 
 #include <cstddef>
+#include <span>
 
 namespace sphtube {
 
+// Four vectors of four (x86-64-v3) a loop, as the density's blocks
+// (kDensityBlock); short enough that a block the scalar loop takes, at a
+// frozen end or the last, costs little.
 inline constexpr std::size_t kStepBlock = 32;
 
 // The first kick and the drift (Leapfrog::kick_drift) of a block, from the
@@ -50,5 +56,17 @@ double kick_block(const KickBlock& b, double dt) noexcept;
 // The order check of wrap_and_sort: counts the x[b] that are not finite or
 // below x[b - 1], for b in [0, kStepBlock); x[-1] must exist.
 double order_block(const double* x) noexcept;
+
+// The four blocks of one version, for the tests to check each.
+struct StepBlockVersion {
+  const char* name;
+  void (*kick_drift)(const DriftBlock&, double) noexcept;
+  double (*predict)(const PredictBlock&, double, double) noexcept;
+  double (*kick)(const KickBlock&, double) noexcept;
+  double (*order)(const double*) noexcept;
+};
+// The versions this build has that the processor runs, the fastest (the
+// one the functions above call) first.
+std::span<const StepBlockVersion> step_block_versions() noexcept;
 
 }  // namespace sphtube

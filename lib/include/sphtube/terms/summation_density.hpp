@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "sphtube/neighbours.hpp"
+#include "sphtube/terms/h_change.hpp"
 #include "sphtube/terms/term.hpp"
 
 // The banded density sums run on x86-64-v3 alone (SmoothingSums::block_sums):
@@ -186,16 +187,6 @@ template <class Kernel, class Weight>
 template <class Kernel>
 std::pair<double, double> density_sum(const Fluid& f, std::size_t k, double h) {
   return kernel_sum<Kernel>(f, k, h, [&f](std::size_t j) { return f.m[j]; });
-}
-
-// A Newton step changes h by at most this factor, which keeps it positive and
-// inside the ghost layer (force_pass.hpp widens the layer by it).
-inline constexpr double kMaxHChange = 1.5;
-
-// The start of a step's density solve, h + dt dh/dt, kept within a Newton
-// step (AdaptiveSmoothing::predict; vectorised in step_blocks.cpp).
-inline double predicted_h(double h, double dt, double dh_dt) noexcept {
-  return std::clamp(h + dt * dh_dt, h / kMaxHChange, h * kMaxHChange);
 }
 
 // What a density solve gives one particle.
