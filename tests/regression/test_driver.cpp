@@ -3,6 +3,7 @@
 // step read; the scheme keeps it by double buffering (sph_scheme.hpp), so
 // this is what shows that no field of the kept buffer is overwritten.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -158,5 +159,35 @@ TEST_CASE("a lent last pass is the saved one and leaves the run as it was", "[re
     run(*lending, opts);
     run(*other, opts);
     check_same(lending->state(), other->state());
+  }
+}
+
+TEST_CASE("particles that overtake in a step are sorted, at a joint of the drift's blocks and inside one",
+          "[regression]") {
+  // The drift's pass checks the order of each block of kStepBlock (32)
+  // particles, and the step the joints between blocks (sph_scheme.hpp).
+  // In gas at rest two particles pass each other in one step: 31 and 32
+  // sit either side of a joint, 40 and 41 inside a block. Without
+  // viscosity nothing slows them: each moves by the spacing, so they trade
+  // places, which only the sort puts back in x order.
+  for (const std::size_t a : {std::size_t{31}, std::size_t{40}}) {
+    for (const int threads : {1, 2}) {
+      INFO("particles " << a << " and " << a + 1 << ", " << threads << " threads");
+      const Scene scene = Scene::load(
+          "sod", {"particles.n=200", "right.rho=1", "right.p=1", "viscosity.form=none", "conductivity.form=none"});
+      ParticleState s = make_initial_snapshot(scene).particles;
+      const double spacing = s.x[a + 1] - s.x[a];
+      REQUIRE(spacing > 0.0);
+      s.v[a] = 1.0;
+      s.v[a + 1] = -1.0;
+      auto sim = make_simulation(scene, s, 0.0, 0, threads);
+      sim->prepare();
+      sim->step(spacing);
+      const ParticleState& after = sim->state();
+      CHECK(std::is_sorted(after.x.begin(), after.x.end()));
+      // The particle that moved left is now the left one of the two.
+      CHECK(after.v[a] < 0.0);
+      CHECK(after.v[a + 1] > 0.0);
+    }
   }
 }

@@ -89,9 +89,14 @@ TEST_CASE("the kick and drift blocks give the scalar bits", "[unit][step-blocks]
       }
       const double dt = rnd.step();
       const bool adaptive = trial % 2 == 0;
-      version.kick_drift({x.data(), v.data(), u.data(), h.data(), dv_dt.data(), du_dt.data(),
-                          adaptive ? dh_dt.data() : nullptr, x_out.data(), v_out.data(), u_out.data(), h_out.data()},
-                         dt);
+      // The largest h folds into what the caller's pass has so far.
+      const double h_before = trial % 4 == 1 ? 1e30 : rnd.positive();
+      double h_max = h_before;
+      const DriftBlock block{x.data(),     v.data(),     u.data(),     h.data(),
+                             dv_dt.data(), du_dt.data(), adaptive ? dh_dt.data() : nullptr,
+                             x_out.data(), v_out.data(), u_out.data(), h_out.data()};
+      const double bad = version.kick_drift(block, dt, h_max);
+      double h_expected = h_before, bad_expected = 0.0;
       for (std::size_t b = 0; b < kB; ++b) {
         INFO("trial " << trial << ", lane " << b);
         const double v_half = Leapfrog::kicked(v[b], dv_dt[b], dt);
@@ -99,8 +104,46 @@ TEST_CASE("the kick and drift blocks give the scalar bits", "[unit][step-blocks]
         CHECK(same_bits(u_out[b], Leapfrog::kicked(u[b], du_dt[b], dt)));
         CHECK(same_bits(x_out[b], Leapfrog::drifted(x[b], v_half, dt)));
         CHECK(same_bits(h_out[b], adaptive ? predicted_h(h[b], dt, dh_dt[b]) : h[b]));
+        h_expected = std::max(h_expected, h_out[b]);
+        if (!std::isfinite(x_out[b])) bad_expected += 1.0;
+        if (b > 0 && !(x_out[b] >= x_out[b - 1])) bad_expected += 1.0;
       }
+      CHECK(same_bits(h_max, h_expected));
+      // Random positions are out of order about every other lane.
+      CHECK(bad == bad_expected);
     }
+  });
+}
+
+TEST_CASE("the kick and drift block checks the order of its own new positions", "[unit][step-blocks]") {
+  for_each_version([](const StepBlockVersion& version) {
+    Arrays x, v, u, h, dv_dt, du_dt, x_out, v_out, u_out, h_out;
+    auto drift = [&] {
+      double h_max = 0.0;
+      return version.kick_drift({x.data(), v.data(), u.data(), h.data(), dv_dt.data(), du_dt.data(), nullptr,
+                                 x_out.data(), v_out.data(), u_out.data(), h_out.data()},
+                                1e-3, h_max);
+    };
+    for (std::size_t b = 0; b < kB; ++b) {
+      x[b] = 0.1 * static_cast<double>(b);
+      u[b] = h[b] = 1.0;
+    }
+    x[0] = 5.0;               // above x[1]: lane 1 is out of order
+    x_out.storage[0] = 9.0;  // x_out[-1], never read: the block's first is checked against nothing before it
+    CHECK(drift() == 1.0);
+    x[0] = 0.0;
+    x[7] = x[6];  // equal neighbours are in order
+    CHECK(drift() == 0.0);
+    x[20] = 1.0;  // below x[19] = 1.9
+    CHECK(drift() == 1.0);
+    x[20] = 2.0;
+    v[31] = kInf;  // x_out[31] = inf: in order, not finite
+    CHECK(drift() == 1.0);
+    v[31] = kNaN;  // not finite, and not >= x_out[30]
+    CHECK(drift() == 2.0);
+    v[31] = 0.0;
+    x[9] = -kInf;  // not finite, and below x[8]; x[10] is above it
+    CHECK(drift() == 2.0);
   });
 }
 

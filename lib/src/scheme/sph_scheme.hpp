@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -83,7 +84,7 @@ class SphScheme final : public Simulation {
   // a restart with another scheme) makes its own.
   void prepare() override {
     if (!restore_last_pass()) {
-      compute_forces();
+      compute_forces(max_h());
       if (switch_) switch_->start_run(context(), pass_->outputs());
     }
     thermodynamics_due_ = true;
@@ -174,34 +175,57 @@ class SphScheme final : public Simulation {
       s_.rho[i] = from.rho[i];
       s_.omega[i] = from.omega[i];
     };
+    // In the same pass, the largest new h (for the ghost layer's width) and,
+    // unless a periodic end wraps x first, wrap_and_sort's order check:
+    // each block checks its own particles, the joints between blocks are
+    // checked after (order_joints).
+    const bool wraps = left_.wraps() || right_.wraps();
     const std::size_t n = s_.size();
-    threads_.parallel_for(0, (n + kStepBlock - 1) / kStepBlock, [&](std::size_t block) __attribute__((always_inline)) {
-      const std::size_t i0 = block * kStepBlock, i1 = std::min(n, i0 + kStepBlock);
-      if (switch_) std::copy(from.alpha.begin() + i0, from.alpha.begin() + i1, s_.alpha.begin() + i0);
-      if (i1 - i0 < kStepBlock || i0 < first || i1 > last) {
-        for (std::size_t i = i0; i < i1; ++i) one(i);
-        return;
+    auto check_order = [&](std::size_t i0, std::size_t i1, Drifted& d) __attribute__((always_inline)) {
+      for (std::size_t i = i0; i < i1; ++i) {
+        if (!std::isfinite(s_.x[i])) d.order.not_finite = std::min(d.order.not_finite, i);
+        if (i > i0 && !(s_.x[i] >= s_.x[i - 1])) d.order.unsorted = std::min(d.order.unsorted, i);
       }
-      const Rates& r = previous_rates_;
-      kick_drift_block({.x = &from.x[i0],
-                        .v = &from.v[i0],
-                        .u = &from.u[i0],
-                        .h = &from.h[i0],
-                        .dv_dt = &r.dv_dt[i0],
-                        .du_dt = &r.du_dt[i0],
-                        .dh_dt = Smoothing::kAdaptive ? &r.dh_dt[i0] : nullptr,
-                        .x_out = &s_.x[i0],
-                        .v_out = &s_.v[i0],
-                        .u_out = &s_.u[i0],
-                        .h_out = &s_.h[i0]},
-                       dt);
-    });
+    };
+    Drifted drifted = threads_.parallel_reduce(
+        0, (n + kStepBlock - 1) / kStepBlock, Drifted{},
+        [&](std::size_t block, Drifted& d) __attribute__((always_inline)) {
+          const std::size_t i0 = block * kStepBlock, i1 = std::min(n, i0 + kStepBlock);
+          if (switch_) std::copy(from.alpha.begin() + i0, from.alpha.begin() + i1, s_.alpha.begin() + i0);
+          if (i1 - i0 < kStepBlock || i0 < first || i1 > last) {
+            for (std::size_t i = i0; i < i1; ++i) {
+              one(i);
+              d.h_max = std::max(d.h_max, s_.h[i]);
+            }
+            if (!wraps) check_order(i0, i1, d);
+            return;
+          }
+          const Rates& r = previous_rates_;
+          const double bad = kick_drift_block({.x = &from.x[i0],
+                                               .v = &from.v[i0],
+                                               .u = &from.u[i0],
+                                               .h = &from.h[i0],
+                                               .dv_dt = &r.dv_dt[i0],
+                                               .du_dt = &r.du_dt[i0],
+                                               .dh_dt = Smoothing::kAdaptive ? &r.dh_dt[i0] : nullptr,
+                                               .x_out = &s_.x[i0],
+                                               .v_out = &s_.v[i0],
+                                               .u_out = &s_.u[i0],
+                                               .h_out = &s_.h[i0]},
+                                              dt, d.h_max);
+          if (bad != 0.0 && !wraps) check_order(i0, i1, d);
+        },
+        [](Drifted a, const Drifted& b) {
+          return Drifted{std::max(a.h_max, b.h_max), FirstBad{std::min(a.order.not_finite, b.order.not_finite),
+                                                              std::min(a.order.unsorted, b.order.unsorted)}};
+        });
     boundary_impulse_ += 0.5 * dt * boundary_force_;
     ++step_;
     time_ = t_next;
-    wrap_and_sort();
+    if (!wraps) order_joints(drifted.order);
+    wrap_and_sort(wraps ? std::nullopt : std::optional<FirstBad>(drifted.order));
     predict_dt_ = dt;
-    compute_forces();
+    compute_forces(drifted.h_max);
     if (switch_) {
       TermContext ctx = context();
       switch_->end_step(dt, ctx, pass_->outputs());
@@ -309,7 +333,29 @@ class SphScheme final : public Simulation {
     throw PhysicsError(msg.str(), step_, time_, static_cast<long>(particle));
   }
 
-  void wrap_and_sort();
+  // The first particle whose x is not finite, and the first below the one
+  // before it.
+  struct FirstBad {
+    std::size_t not_finite = kNoParticle, unsorted = kNoParticle;
+  };
+  // What the drift's pass found: the largest new h, the order check.
+  struct Drifted {
+    double h_max = 0.0;
+    FirstBad order;
+  };
+  // Periodic ends bring the particles that left the box back into it; then
+  // a failed order check sorts them. `checked`: the check already made of
+  // these positions (no end wraps), else none.
+  void wrap_and_sort(std::optional<FirstBad> checked);
+  // The order check between blocks of kStepBlock, whose own particles the
+  // drift's pass checked, folded into `order`.
+  void order_joints(FirstBad& order) const {
+    for (std::size_t i = kStepBlock; i < s_.size(); i += kStepBlock)
+      if (!(s_.x[i] >= s_.x[i - 1])) {
+        order.unsorted = std::min(order.unsorted, i);
+        break;
+      }
+  }
   void permute(const std::vector<std::size_t>& order);
   double max_h() const {
     return threads_.parallel_reduce(
@@ -318,10 +364,11 @@ class SphScheme final : public Simulation {
   }
   void build_fluid(double width);
   double compute_density();
-  double solve_density_in_layer();
+  double solve_density_in_layer(double h_max_start);
   void fill_fluid();
   void collect_reaction();
-  void compute_forces();
+  // h_max_start: the largest h the density solve starts from.
+  void compute_forces(double h_max_start);
 
   // p and cs from the final u of a step: the equation of state's, or
   // the smoothed pressure when the force reads that.

@@ -4,29 +4,29 @@
 namespace sphtube {
 
 template <class Kernel, class Smoothing>
-void SphScheme<Kernel, Smoothing>::wrap_and_sort() {
+void SphScheme<Kernel, Smoothing>::wrap_and_sort(std::optional<FirstBad> checked) {
   const std::size_t n = s_.size();
-  left_.wrap(s_.x, tube_end(scene_, true));
-  right_.wrap(s_.x, tube_end(scene_, false));
-  // A NaN position would break the sort's ordering: stop here instead.
-  struct FirstBad {
-    std::size_t not_finite = kNoParticle, unsorted = kNoParticle;
-  };
-  // Blocks whose checks all pass (step_blocks.hpp) are done; the first
-  // block, whose check reads no x[-1], and a failing one go one by one.
-  const auto [not_finite, unsorted] = threads_.parallel_reduce(
-      0, (n + kStepBlock - 1) / kStepBlock, FirstBad{},
-      [&](std::size_t block, FirstBad& bad) __attribute__((always_inline)) {
-        const std::size_t i0 = block * kStepBlock, i1 = std::min(n, i0 + kStepBlock);
-        if (i0 > 0 && i1 - i0 == kStepBlock && order_block(&s_.x[i0]) == 0.0) return;
-        for (std::size_t i = i0; i < i1; ++i) {
-          if (!std::isfinite(s_.x[i])) bad.not_finite = std::min(bad.not_finite, i);
-          if (i > 0 && !(s_.x[i] >= s_.x[i - 1])) bad.unsorted = std::min(bad.unsorted, i);
-        }
-      },
-      [](FirstBad a, FirstBad b) {
-        return FirstBad{std::min(a.not_finite, b.not_finite), std::min(a.unsorted, b.unsorted)};
-      });
+  if (!checked) {
+    left_.wrap(s_.x, tube_end(scene_, true));
+    right_.wrap(s_.x, tube_end(scene_, false));
+    // A NaN position would break the sort's ordering: stop here instead.
+    // Blocks whose checks all pass (step_blocks.hpp) are done; the first
+    // block, whose check reads no x[-1], and a failing one go one by one.
+    checked = threads_.parallel_reduce(
+        0, (n + kStepBlock - 1) / kStepBlock, FirstBad{},
+        [&](std::size_t block, FirstBad& bad) __attribute__((always_inline)) {
+          const std::size_t i0 = block * kStepBlock, i1 = std::min(n, i0 + kStepBlock);
+          if (i0 > 0 && i1 - i0 == kStepBlock && order_block(&s_.x[i0]) == 0.0) return;
+          for (std::size_t i = i0; i < i1; ++i) {
+            if (!std::isfinite(s_.x[i])) bad.not_finite = std::min(bad.not_finite, i);
+            if (i > 0 && !(s_.x[i] >= s_.x[i - 1])) bad.unsorted = std::min(bad.unsorted, i);
+          }
+        },
+        [](FirstBad a, FirstBad b) {
+          return FirstBad{std::min(a.not_finite, b.not_finite), std::min(a.unsorted, b.unsorted)};
+        });
+  }
+  const auto [not_finite, unsorted] = *checked;
   if (not_finite != kNoParticle) fail("position is not finite", not_finite);
   if (unsorted == kNoParticle) return;
   // Particles overtook each other (or wrapped): restore x order with a
@@ -128,8 +128,8 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
 // Density first, in a ghost layer wide enough for the largest h that
 // results. Returns the largest h.
 template <class Kernel, class Smoothing>
-double SphScheme<Kernel, Smoothing>::solve_density_in_layer() {
-  double width = Kernel::kSupport * max_h() * kGhostMargin;
+double SphScheme<Kernel, Smoothing>::solve_density_in_layer(double h_max_start) {
+  double width = Kernel::kSupport * h_max_start * kGhostMargin;
   build_fluid(width);
   double h_max = compute_density();
   // Each Newton step changes h by at most kMaxHChange, but several can add
@@ -306,8 +306,8 @@ void SphScheme<Kernel, Smoothing>::collect_reaction() {
 }
 
 template <class Kernel, class Smoothing>
-void SphScheme<Kernel, Smoothing>::compute_forces() {
-  const double h_max = solve_density_in_layer();
+void SphScheme<Kernel, Smoothing>::compute_forces(double h_max_start) {
+  const double h_max = solve_density_in_layer(h_max_start);
   // A support reaching over half a periodic box would meet a particle and
   // its own image: the pair would count twice.
   if (left_.wraps() && 2.0 * Kernel::kSupport * h_max >= scene_.xmax - scene_.xmin)

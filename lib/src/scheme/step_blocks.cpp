@@ -10,6 +10,7 @@
 // the loop scalar.
 #include "scheme/step_blocks.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scheme/leapfrog.hpp"
@@ -33,23 +34,31 @@ constexpr std::size_t kB = kStepBlock;
 // 1.0 where a check fails.
 [[gnu::always_inline]] inline double failed(bool ok) noexcept { return ok ? 0.0 : 1.0; }
 
-[[gnu::always_inline]] inline void kick_drift_loop(double dt, const double* __restrict x, const double* __restrict v,
-                                                   const double* __restrict u, const double* __restrict h,
-                                                   const double* __restrict dv_dt, const double* __restrict du_dt,
-                                                   const double* __restrict dh_dt, double* __restrict x_out,
-                                                   double* __restrict v_out, double* __restrict u_out,
-                                                   double* __restrict h_out) noexcept {
+[[gnu::always_inline]] inline double kick_drift_loop(double dt, const double* __restrict x, const double* __restrict v,
+                                                     const double* __restrict u, const double* __restrict h,
+                                                     const double* __restrict dv_dt, const double* __restrict du_dt,
+                                                     const double* __restrict dh_dt, double* __restrict x_out,
+                                                     double* __restrict v_out, double* __restrict u_out,
+                                                     double* __restrict h_out, double& h_max) noexcept {
   for (std::size_t b = 0; b < kB; ++b) {
     const double v_half = Leapfrog::kicked(v[b], dv_dt[b], dt);
     v_out[b] = v_half;
     u_out[b] = Leapfrog::kicked(u[b], du_dt[b], dt);
     x_out[b] = Leapfrog::drifted(x[b], v_half, dt);
   }
-  if (dh_dt == nullptr) {
+  if (dh_dt == nullptr)
     for (std::size_t b = 0; b < kB; ++b) h_out[b] = h[b];
-    return;
-  }
-  for (std::size_t b = 0; b < kB; ++b) h_out[b] = predicted_h(h[b], dt, dh_dt[b]);
+  else
+    for (std::size_t b = 0; b < kB; ++b) h_out[b] = predicted_h(h[b], dt, dh_dt[b]);
+  // The largest h as SphScheme::max_h() folds it, one lane at a time
+  // (a max is exact in any order, but GCC vectorises none of a double).
+  double most = h_max;
+  for (std::size_t b = 0; b < kB; ++b) most = std::max(most, h_out[b]);
+  h_max = most;
+  double bad = 0.0;
+  for (std::size_t b = 0; b < kB; ++b) bad += failed(std::isfinite(x_out[b]));
+  for (std::size_t b = 1; b < kB; ++b) bad += failed(x_out[b] >= x_out[b - 1]);
+  return bad;
 }
 
 [[gnu::always_inline]] inline double predict_loop(double dt, IdealGas eos, const double* __restrict v,
@@ -103,8 +112,9 @@ constexpr std::size_t kB = kStepBlock;
 }
 
 // Each version's four functions: the same loops, compiled for its level.
-void kick_drift_baseline(const DriftBlock& b, double dt) noexcept {
-  kick_drift_loop(dt, b.x, b.v, b.u, b.h, b.dv_dt, b.du_dt, b.dh_dt, b.x_out, b.v_out, b.u_out, b.h_out);
+double kick_drift_baseline(const DriftBlock& b, double dt, double& h_max) noexcept {
+  return kick_drift_loop(dt, b.x, b.v, b.u, b.h, b.dv_dt, b.du_dt, b.dh_dt, b.x_out, b.v_out, b.u_out, b.h_out,
+                         h_max);
 }
 double predict_baseline(const PredictBlock& b, double dt, double gamma) noexcept {
   return predict_loop(dt, IdealGas{gamma}, b.v, b.u, b.h, b.rho, b.omega, b.dv_dt, b.du_dt, b.v_out, b.u_out,
@@ -117,8 +127,9 @@ double kick_baseline(const KickBlock& b, double dt) noexcept {
 double order_baseline(const double* x) noexcept { return order_loop(x, x - 1); }
 
 #if SPHTUBE_STEP_V3
-[[gnu::target("arch=x86-64-v3")]] void kick_drift_v3(const DriftBlock& b, double dt) noexcept {
-  kick_drift_loop(dt, b.x, b.v, b.u, b.h, b.dv_dt, b.du_dt, b.dh_dt, b.x_out, b.v_out, b.u_out, b.h_out);
+[[gnu::target("arch=x86-64-v3")]] double kick_drift_v3(const DriftBlock& b, double dt, double& h_max) noexcept {
+  return kick_drift_loop(dt, b.x, b.v, b.u, b.h, b.dv_dt, b.du_dt, b.dh_dt, b.x_out, b.v_out, b.u_out, b.h_out,
+                         h_max);
 }
 [[gnu::target("arch=x86-64-v3")]] double predict_v3(const PredictBlock& b, double dt, double gamma) noexcept {
   return predict_loop(dt, IdealGas{gamma}, b.v, b.u, b.h, b.rho, b.omega, b.dv_dt, b.du_dt, b.v_out, b.u_out,
@@ -156,7 +167,9 @@ namespace {
 const StepBlockVersion& chosen = step_block_versions().front();
 }  // namespace
 
-void kick_drift_block(const DriftBlock& b, double dt) noexcept { chosen.kick_drift(b, dt); }
+double kick_drift_block(const DriftBlock& b, double dt, double& h_max) noexcept {
+  return chosen.kick_drift(b, dt, h_max);
+}
 double predict_block(const PredictBlock& b, double dt, double gamma) noexcept { return chosen.predict(b, dt, gamma); }
 double kick_block(const KickBlock& b, double dt) noexcept { return chosen.kick(b, dt); }
 double order_block(const double* x) noexcept { return chosen.order(x); }
