@@ -16,9 +16,15 @@ namespace sphtube {
 // Particles per piece of a dynamically scheduled loop: large enough that
 // taking a piece costs little beside it, small enough to balance two threads.
 inline constexpr std::size_t kDynamicChunk = 256;
-// Pieces per thread of a loop whose iterations cost alike: enough that a
-// thread the system has descheduled leaves only a little for the others.
-inline constexpr std::size_t kPiecesPerThread = 4;
+// Pieces per thread of a loop whose iterations cost alike. One: each piece
+// claimed costs the threads about 0.17 us of cache-line traffic (an empty
+// loop on two threads takes 1.1 us in two pieces, 2.2 us in eight), and
+// more pieces gained nothing where a core was busy. Measured on Sod,
+// n = 7200, two threads against four pieces a thread (2026-12-23):
+// wall 0.79x on two free cores in a slow spell, 0.94x with one core kept
+// busy; a thread the system deschedules mid-piece holds the loop for its
+// time slice whatever the piece's size.
+inline constexpr std::size_t kPiecesPerThread = 1;
 
 enum class Schedule { kStatic, kDynamic };
 
