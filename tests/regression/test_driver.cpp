@@ -166,11 +166,13 @@ TEST_CASE("particles that overtake in a step are sorted, at a joint of the drift
           "[regression]") {
   // The drift's pass checks the order of each block of kStepBlock (32)
   // particles, and the step the joints between blocks (sph_scheme.hpp).
-  // In gas at rest two particles pass each other in one step: 31 and 32
-  // sit either side of a joint, 40 and 41 inside a block. Without
-  // viscosity nothing slows them: each moves by the spacing, so they trade
-  // places, which only the sort puts back in x order.
-  for (const std::size_t a : {std::size_t{31}, std::size_t{40}}) {
+  // Two particles of gas otherwise at rest approach each other at v = 1
+  // and -1: 31 and 32 sit either side of a joint, 40 and 41 inside a block
+  // the vector path takes, 196 and 197 in the last, short one (200 = 6 x 32
+  // + 8), which the scalar loop takes. Without viscosity nothing slows
+  // them: each moves by the spacing, so they trade places, which only the
+  // sort puts back in x order.
+  for (const std::size_t a : {std::size_t{31}, std::size_t{40}, std::size_t{196}}) {
     for (const int threads : {1, 2}) {
       INFO("particles " << a << " and " << a + 1 << ", " << threads << " threads");
       const Scene scene = Scene::load(

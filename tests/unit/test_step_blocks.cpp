@@ -90,7 +90,8 @@ TEST_CASE("the kick and drift blocks give the scalar bits", "[unit][step-blocks]
       const double dt = rnd.step();
       const bool adaptive = trial % 2 == 0;
       // The largest h folds into what the caller's pass has so far.
-      const double h_before = trial % 4 == 1 ? 1e30 : rnd.positive();
+      // (trial % 5 == 1: above every h, adaptive or not)
+      const double h_before = trial % 5 == 1 ? 1e30 : rnd.positive();
       double h_max = h_before;
       const DriftBlock block{x.data(),     v.data(),     u.data(),     h.data(),
                              dv_dt.data(), du_dt.data(), adaptive ? dh_dt.data() : nullptr,
@@ -144,6 +145,30 @@ TEST_CASE("the kick and drift block checks the order of its own new positions", 
     v[31] = 0.0;
     x[9] = -kInf;  // not finite, and below x[8]; x[10] is above it
     CHECK(drift() == 2.0);
+  });
+}
+
+TEST_CASE("the kick and drift block's largest h passes over a NaN h as max_h does", "[unit][step-blocks]") {
+  for_each_version([](const StepBlockVersion& version) {
+    Arrays x, v, u, h, dv_dt, du_dt, x_out, v_out, u_out, h_out;
+    for (std::size_t b = 0; b < kB; ++b) {
+      x[b] = static_cast<double>(b);
+      u[b] = 1.0;
+      h[b] = 1.0 + 0.01 * static_cast<double>(b % 7);
+    }
+    h[3] = kNaN;
+    h[20] = 2.5;
+    double h_max = 0.5;
+    version.kick_drift({x.data(), v.data(), u.data(), h.data(), dv_dt.data(), du_dt.data(), nullptr, x_out.data(),
+                        v_out.data(), u_out.data(), h_out.data()},
+                       1e-3, h_max);
+    CHECK(h_max == 2.5);
+    h[31] = kNaN;  // the last lane too
+    h_max = 0.5;
+    version.kick_drift({x.data(), v.data(), u.data(), h.data(), dv_dt.data(), du_dt.data(), nullptr, x_out.data(),
+                        v_out.data(), u_out.data(), h_out.data()},
+                       1e-3, h_max);
+    CHECK(h_max == 2.5);
   });
 }
 

@@ -215,15 +215,19 @@ class SphScheme final : public Simulation {
                                               dt, d.h_max);
           if (bad != 0.0 && !wraps) check_order(i0, i1, d);
         },
-        [](Drifted a, const Drifted& b) {
+        [](Drifted a, Drifted b) {
           return Drifted{std::max(a.h_max, b.h_max), FirstBad{std::min(a.order.not_finite, b.order.not_finite),
                                                               std::min(a.order.unsorted, b.order.unsorted)}};
         });
     boundary_impulse_ += 0.5 * dt * boundary_force_;
     ++step_;
     time_ = t_next;
-    if (!wraps) order_joints(drifted.order);
-    wrap_and_sort(wraps ? std::nullopt : std::optional<FirstBad>(drifted.order));
+    if (wraps) {
+      wrap_and_sort(std::nullopt);
+    } else {
+      order_joints(drifted.order);
+      wrap_and_sort(drifted.order);
+    }
     predict_dt_ = dt;
     compute_forces(drifted.h_max);
     if (switch_) {

@@ -9,7 +9,6 @@ void SphScheme<Kernel, Smoothing>::wrap_and_sort(std::optional<FirstBad> checked
   if (!checked) {
     left_.wrap(s_.x, tube_end(scene_, true));
     right_.wrap(s_.x, tube_end(scene_, false));
-    // A NaN position would break the sort's ordering: stop here instead.
     // Blocks whose checks all pass (step_blocks.hpp) are done; the first
     // block, whose check reads no x[-1], and a failing one go one by one.
     checked = threads_.parallel_reduce(
@@ -27,6 +26,7 @@ void SphScheme<Kernel, Smoothing>::wrap_and_sort(std::optional<FirstBad> checked
         });
   }
   const auto [not_finite, unsorted] = *checked;
+  // A NaN position would break the sort's ordering: stop here instead.
   if (not_finite != kNoParticle) fail("position is not finite", not_finite);
   if (unsorted == kNoParticle) return;
   // Particles overtook each other (or wrapped): restore x order with a

@@ -50,8 +50,10 @@ constexpr std::size_t kB = kStepBlock;
     for (std::size_t b = 0; b < kB; ++b) h_out[b] = h[b];
   else
     for (std::size_t b = 0; b < kB; ++b) h_out[b] = predicted_h(h[b], dt, dh_dt[b]);
-  // The largest h as SphScheme::max_h() folds it, one lane at a time
-  // (a max is exact in any order, but GCC vectorises none of a double).
+  // The largest h as SphScheme::max_h() folds it, std::max(most, h): a
+  // NaN h is passed over, since `most` never is one. Scalar: GCC 12
+  // vectorises no max reduction of doubles (four lanes by hand it kept
+  // scalar too, and they cost more).
   double most = h_max;
   for (std::size_t b = 0; b < kB; ++b) most = std::max(most, h_out[b]);
   h_max = most;

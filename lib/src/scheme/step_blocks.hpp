@@ -2,9 +2,9 @@
 // first kick and the drift with the new positions' order check and the
 // largest new h, fill_fluid's predictor and equation of state, the second
 // kick with the step's checks, and wrap_and_sort's order check where
-// periodic ends wrap x after the drift. Each is a loop of fixed length over arrays that cannot overlap,
-// with the checks counted instead of returned from, which GCC vectorises
-// (step_blocks.cpp): built by GCC for x86-64, in a baseline version (two
+// periodic ends wrap x after the drift. Each is a loop of fixed length
+// over arrays that cannot overlap, with the checks counted instead of
+// returned from, which GCC vectorises (step_blocks.cpp): built by GCC for x86-64, in a baseline version (two
 // doubles a vector) and an x86-64-v3 one (four), the fastest that the
 // processor runs chosen at the first call. The expressions are the scalar
 // ones (Leapfrog, IdealGas, predicted_h), so the blocks and the scalar
@@ -31,7 +31,8 @@ inline constexpr std::size_t kStepBlock = 32;
 // the order check of the block's own new positions: counts the x_out[b]
 // that are not finite, and those below x_out[b - 1] for b >= 1 (the first
 // against the block before is the caller's, which has it only once that
-// block is drifted too). Also the largest new h, into *h_max.
+// block is drifted too). h_max becomes the larger of itself and the
+// block's largest new h, folded as SphScheme::max_h() folds it.
 struct DriftBlock {
   const double *x, *v, *u, *h, *dv_dt, *du_dt, *dh_dt;
   double *x_out, *v_out, *u_out, *h_out;
@@ -60,8 +61,8 @@ struct KickBlock {
 double kick_block(const KickBlock& b, double dt) noexcept;
 
 // The order check of wrap_and_sort where periodic ends wrap x after the
-// drift: counts the x[b] that are not finite or
-// below x[b - 1], for b in [0, kStepBlock); x[-1] must exist.
+// drift: counts the x[b] that are not finite or below x[b - 1], for b in
+// [0, kStepBlock); x[-1] must exist.
 double order_block(const double* x) noexcept;
 
 // The four blocks of one version, for the tests to check each.
