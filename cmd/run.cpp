@@ -166,7 +166,9 @@ int cmd_run(const Context& ctx, const Args& args) {
       ("set", po::value<std::vector<std::string>>()->composing(),
        "override a key of the snapshot's scene, e.g. --set viscosity.alpha=0.5 (repeatable)")
       ("threads", po::value<int>()->default_value(1),
-       "threads for the run's particle loops (the same results for every N)")
+       "threads for the run's particle loops (the same results for every N); each step goes on all N or on "
+       "one, whichever the run measures faster")
+      ("fixed-threads", "put every step on all --threads N threads, also where one measures faster")
       ("no-timing", "leave wall_seconds and ns_per_particle_step out of the output, so that it depends on the "
                     "input alone (with SOURCE_DATE_EPOCH or --no-history: the same bytes every time)")
       ("totals", po::value<std::string>(),
@@ -185,8 +187,9 @@ int cmd_run(const Context& ctx, const Args& args) {
   positional.add("input", 1);
   const auto vm = parse_options(args, options, positional);
   if (vm.count("help")) {
-    print_help("sphtube run [FILE|-] [--t-end T] [--every DT] [--set section.key=value ...] [--threads N]\n"
-               "       [-o FILE|-] [--checkpoint-every DT] [--totals FILE] [--probes FILE --probe X ...]\n"
+    print_help("sphtube run [FILE|-] [--t-end T] [--every DT] [--set section.key=value ...]\n"
+               "       [--threads N [--fixed-threads]] [-o FILE|-] [--checkpoint-every DT]\n"
+               "       [--totals FILE] [--probes FILE --probe X ...]\n"
                "       [--no-timing] [--format NAME] [--snapshot K | --time T]",
                "Reads a snapshot (the last of a stream, or the one chosen), evolves it with the scheme of its\n"
                "scene to the end time and writes the final snapshot, and one every DT if asked. The output\n"
@@ -273,7 +276,8 @@ int cmd_run(const Context& ctx, const Args& args) {
   // `snapshot` is the outputs' metadata, and each output is written from the
   // simulation's own arrays (no copy of the state per particle).
   auto sim = make_simulation(snapshot.scene, std::exchange(snapshot.particles, {}), snapshot.time, snapshot.step,
-                             threads, std::exchange(snapshot.last_pass, {}));
+                             ThreadSetting(threads, vm.count("fixed-threads") > 0),
+                             std::exchange(snapshot.last_pass, {}));
   const auto start = std::chrono::steady_clock::now();
   const bool timing = !vm.count("no-timing");
   // The metadata of an output of `state`: the input's and the run's figures.
@@ -378,6 +382,9 @@ int cmd_run(const Context& ctx, const Args& args) {
                 "momentum drift {:.3e} (of sum m|v|, less the boundary impulse)",
                 n, report.steps, format_double(t_end), report.wall_seconds, report.ns_per_particle_step, e_drift,
                 p_scale > 0 ? p_drift / p_scale : 0.0);
+  if (threads > 1 && !vm.count("fixed-threads"))
+    ctx.log->info("{} threads: {} of the {} steps on one (the trials', and where one measured faster)", threads,
+                  sim->steps_on_one_thread(), report.steps);
   return 0;
 }
 

@@ -105,6 +105,7 @@ add_library(sphtube_core STATIC
   src/simulation.cpp
   src/driver.cpp
   src/scheme/thread_pool.cpp
+  src/scheme/thread_choice.cpp
   src/scheme/step_blocks.cpp
   src/compare.cpp
   src/contact_metrics.cpp

@@ -134,18 +134,25 @@ io() {
 
 threads() {
   local n=${THREADS_N:-7200}
-  echo "# Sod at N = $n to t = 0.2: wall seconds by --threads, median of $repeat runs (interleaved)"
+  echo "# Sod at N = $n to t = 0.2: wall seconds by --threads, median of $repeat runs (interleaved);"
+  echo "# 2 measured: each step on one thread or both, whichever the run measures faster; 2 fixed: both always"
   "$sphtube" -q init --scene sod -n "$n" > "$tmp/init.csv"
   for _ in $(seq "$repeat"); do
-    for k in 1 2; do
-      /usr/bin/time -f "$k %e" -a -o "$tmp/walls" "$sphtube" -q run "$tmp/init.csv" --threads "$k" > /dev/null
+    for k in 1 2 2f; do
+      local fixed=()
+      [ "$k" = 2f ] && fixed=(--fixed-threads)
+      /usr/bin/time -f "$k %e" -a -o "$tmp/walls" "$sphtube" -q run "$tmp/init.csv" --threads "${k%f}" "${fixed[@]}" \
+        > /dev/null
     done
   done
-  local w1 w2
-  w1=$(awk '$1 == 1 {print $2}' "$tmp/walls" | median); w2=$(awk '$1 == 2 {print $2}' "$tmp/walls" | median)
+  local w1 w2 w2f
+  w1=$(awk '$1 == "1" {print $2}' "$tmp/walls" | median)
+  w2=$(awk '$1 == "2" {print $2}' "$tmp/walls" | median)
+  w2f=$(awk '$1 == "2f" {print $2}' "$tmp/walls" | median)
   echo "threads,wall_s,speed_up"
   echo "1,$w1,1"
-  echo "2,$w2,$(awk -v a="$w1" -v b="$w2" 'BEGIN {printf "%.2f", a / b}')"
+  echo "2 measured,$w2,$(awk -v a="$w1" -v b="$w2" 'BEGIN {printf "%.2f", a / b}')"
+  echo "2 fixed,$w2f,$(awk -v a="$w1" -v b="$w2f" 'BEGIN {printf "%.2f", a / b}')"
 }
 
 case "${1:-all}" in

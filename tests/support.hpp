@@ -24,7 +24,8 @@ inline RunResult run_scene(const Scene& scene, int threads = 1) {
   RunResult result;
   result.initial = make_initial_snapshot(scene);
   result.snapshot = result.initial;
-  auto sim = make_simulation(scene, result.snapshot.particles, 0.0, 0, threads);
+  // Every step on all the threads, which the tests compare with one.
+  auto sim = make_simulation(scene, result.snapshot.particles, 0.0, 0, ThreadSetting(threads, true));
   RunOptions opts;
   opts.t_end = scene.params().t_end;
   opts.on_output = [&](const ParticleState& s, double t, long step) {

@@ -10,10 +10,10 @@ namespace sphtube {
 // that kernel's translation unit.
 template <class Kernel>
 std::unique_ptr<Simulation> make_sph_scheme(const SceneParams& p, ParticleState state, double time, long step,
-                                            int threads, LastPass last);
+                                            ThreadSetting threads, LastPass last);
 
 std::unique_ptr<Simulation> make_simulation(const Scene& scene, ParticleState state, double time, long step,
-                                            int threads, LastPass last) {
+                                            ThreadSetting threads, LastPass last) {
   const SceneParams& p = scene.params();
   return with_kernel_type(p.kernel, [&](auto kernel) {
     return make_sph_scheme<decltype(kernel)>(p, std::move(state), time, step, threads, std::move(last));

@@ -522,11 +522,12 @@ TEST_CASE("run gives the same bits with 1 2 and 3 threads", "[cli]") {
     INFO(scheme);
     REQUIRE(s.sh("SPHTUBE init -n 3000 --set scene.t_end=0.02 " + scheme + " -o i.csv").status == 0);
     std::string first;
-    for (const int threads : {1, 2, 3}) {
+    // Measured (the steps in turns on one thread and on all) and fixed.
+    for (const std::string threads : {"1", "2", "3", "2 --fixed-threads", "3 --fixed-threads"}) {
       INFO(threads << " threads");
-      const auto r = s.sh("SPHTUBE -q run --threads " + std::to_string(threads) + " --no-timing --no-history i.csv");
+      const auto r = s.sh("SPHTUBE -q run --threads " + threads + " --no-timing --no-history i.csv");
       REQUIRE(r.status == 0);
-      if (threads == 1) first = r.out;
+      if (threads == "1") first = r.out;
       CHECK(r.out == first);
     }
   }

@@ -169,17 +169,13 @@ TEST_CASE("threads share a run without changing its physics", "[conservation][th
       CHECK(a.snapshot.particles.x == b.snapshot.particles.x);
       CHECK(a.snapshot.particles.u == b.snapshot.particles.u);
       CHECK(a.report.steps == one.report.steps);
-      double worst_x = 0.0, worst_u = 0.0;
-      for (std::size_t i = 0; i < one.snapshot.particles.size(); ++i) {
-        worst_x = std::max(worst_x, std::abs(a.snapshot.particles.x[i] - one.snapshot.particles.x[i]));
-        worst_u = std::max(worst_u, std::abs(a.snapshot.particles.u[i] - one.snapshot.particles.u[i]));
-      }
-      INFO("worst difference from one thread: x " << worst_x << ", u " << worst_u);
-      // Only the order of a few particles' sums differs from one thread's:
-      // measured at most 1.1e-15 in x and 8.8e-13 in u; a lost or doubled
-      // pair term would show at 1e-4 or more.
-      CHECK(worst_x < 1e-10);
-      CHECK(worst_u < 1e-10);
+      // And one thread's bits: the pair pass's chunks are fixed by n and
+      // every reduction over the threads is a min, a max or a count (so a
+      // run may put any step on one thread, ThreadSetting).
+      CHECK(a.snapshot.particles.x == one.snapshot.particles.x);
+      CHECK(a.snapshot.particles.u == one.snapshot.particles.u);
+      CHECK(a.snapshot.particles.v == one.snapshot.particles.v);
+      CHECK(a.snapshot.particles.h == one.snapshot.particles.h);
       CHECK(std::abs(a.report.final.momentum - a.report.initial.momentum - a.boundary_impulse) <
             1e-12 * a.report.final.abs_momentum);
     }

@@ -182,7 +182,7 @@ TEST_CASE("particles that overtake in a step are sorted, at a joint of the drift
       REQUIRE(spacing > 0.0);
       s.v[a] = 1.0;
       s.v[a + 1] = -1.0;
-      auto sim = make_simulation(scene, s, 0.0, 0, threads);
+      auto sim = make_simulation(scene, s, 0.0, 0, ThreadSetting(threads, true));
       sim->prepare();
       sim->step(spacing);
       const ParticleState& after = sim->state();

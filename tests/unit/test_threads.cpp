@@ -65,3 +65,96 @@ TEST_CASE("a thread pool loop finishes without a thread that is busy", "[unit][t
   CHECK(pieces_done == 8);
   CHECK(std::chrono::steady_clock::now() - start >= std::chrono::milliseconds(100));
 }
+
+// The choice between one thread and all (thread_choice.hpp), fed the step
+// times of a model machine: `one` and `all` seconds a step.
+namespace {
+struct ChoiceRun {
+  long steps = 0, on_all = 0;
+  double seconds = 0.0;
+};
+ChoiceRun feed(ThreadChoice& choice, double seconds, double one, double all) {
+  ChoiceRun r;
+  while (r.seconds < seconds) {
+    const bool on_all = choice.all();
+    const double t = on_all ? all : one;
+    choice.after_step(t);
+    r.seconds += t;
+    ++r.steps;
+    r.on_all += on_all ? 1 : 0;
+  }
+  return r;
+}
+}  // namespace
+
+TEST_CASE("the choice of threads takes the faster of one and all, and tries again", "[unit][threads]") {
+  constexpr double kStep = 1e-4;  // a step of Sod at n = 7200 on one thread
+  SECTION("two free cores: all threads, one only in the trials") {
+    ThreadChoice choice;
+    const ChoiceRun r = feed(choice, 10.0, kStep, kStep / 1.8);
+    // A trial is four turns of 20 ms (kTurnSeconds), two of them on one
+    // thread (400 steps), the holds after them 16, 32 and 64 trials long
+    // (1.3, 2.6 and 5.1 s): four trials in 10 s, 0.9% of the steps on one.
+    CHECK(choice.all());
+    const double share_on_one = static_cast<double>(choice.steps_on_one()) / static_cast<double>(r.steps);
+    CHECK(share_on_one > 0.0);
+    CHECK(share_on_one < 0.01);
+    CHECK(r.steps - r.on_all == choice.steps_on_one());
+  }
+  SECTION("a busy core: one thread after the first trial") {
+    ThreadChoice choice;
+    const ChoiceRun r = feed(choice, 10.0, kStep, kStep / 0.88);
+    CHECK_FALSE(choice.all());
+    CHECK(static_cast<double>(r.on_all) / static_cast<double>(r.steps) < 0.02);
+  }
+  SECTION("a tie, or all threads barely faster, goes to one") {
+    ThreadChoice choice;
+    feed(choice, 1.0, kStep, kStep / 1.03);
+    CHECK_FALSE(choice.all());
+  }
+  SECTION("a step of a large run: holds of 16 to 64 trials") {
+    ThreadChoice choice;
+    constexpr double kLarge = 0.05;  // N = 1e6: two steps a turn
+    const ChoiceRun r = feed(choice, 200.0, kLarge, kLarge / 1.8);
+    CHECK(choice.all());
+    // A trial is 0.31 s (four turns of two steps), four of its eight steps
+    // on one thread; the holds 5, 10 and then 20 s: twelve trials in 200 s,
+    // 48 of the 7162 steps on one (0.67%).
+    const long on_one = choice.steps_on_one();
+    CHECK(static_cast<double>(on_one) / static_cast<double>(r.steps) < 0.008);
+    CHECK(on_one == 4 * 12);
+  }
+  SECTION("a load that comes: a trial at once, then one thread; when it goes, all again") {
+    ThreadChoice choice;
+    feed(choice, 2.0, kStep, kStep / 1.8);
+    REQUIRE(choice.all());
+    // Another program takes a core: the steps on all threads take twice as
+    // long, 1.11 of one thread's (more than 1.5 of what the trial measured
+    // on all, less than 1.5 of one). After one turn (20 ms) a trial starts,
+    // and chooses one thread.
+    feed(choice, 0.2, kStep, 2.0 * kStep / 1.8);
+    CHECK_FALSE(choice.all());
+    // The load goes: the next trial (after 16 trials' time, 1.3 s) finds
+    // all threads faster again.
+    feed(choice, 2.0, kStep, kStep / 1.8);
+    CHECK(choice.all());
+  }
+}
+
+TEST_CASE("loops on a measured choice of threads run every iteration once", "[unit][threads]") {
+  // Whichever the choice says, one thread or all, a loop and a reduction
+  // cover their range once.
+  const Threads threads(2, true);
+  std::vector<int> seen(1000, 0);
+  for (int step = 0; step < 200; ++step) {
+    threads.parallel_for(0, seen.size(), [&](std::size_t i) { ++seen[i]; });
+    const long sum = threads.parallel_reduce(
+        std::size_t{0}, seen.size(), 0L, [&](std::size_t i, long& acc) { acc += seen[i]; },
+        [](long a, long b) { return a + b; });
+    CHECK(sum == 1000L * (step + 1));
+    // Steps of 1 ms on all threads and, alternately, of more: both kinds of turn.
+    threads.after_step(step % 50 < 25 ? 1e-3 : 3e-3);
+  }
+  CHECK(std::count(seen.begin(), seen.end(), 200) == 1000);
+  CHECK(threads.steps_on_one() > 0);
+}

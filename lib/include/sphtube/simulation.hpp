@@ -48,6 +48,8 @@ class Simulation {
   virtual const ParticleState& state() const = 0;
   virtual double time() const = 0;
   virtual long step_count() const = 0;
+  // Steps that the run's choice of threads put on one of them (ThreadSetting).
+  virtual long steps_on_one_thread() const = 0;
   virtual Totals totals() const = 0;
   // The momentum the walls and frozen ends have given the moving particles
   // since the start (the kicks' integral of their force). Total momentum
@@ -64,17 +66,27 @@ class Simulation {
   virtual void with_last_pass(const std::function<void(const LastPass&)>& use) = 0;
 };
 
+// A run's threads (lib/src/scheme/thread_pool.hpp) for its particle loops:
+// `count` of them, and unless `fixed`, each step on all of them or on one,
+// whichever the run measures faster as it goes
+// (lib/src/scheme/thread_choice.hpp). A count alone is a setting.
+struct ThreadSetting {
+  ThreadSetting(int threads = 1, bool all_always = false) : count(threads), fixed(all_always) {}  // NOLINT: implicit
+  int count;
+  bool fixed;
+};
+
 // Turns the scene's strings into the scheme's types once (docs/CODING.md, Terms) and
 // returns the simulation of `state` starting at `time`, step `step`, using
-// `threads` threads (lib/src/scheme/thread_pool.hpp) for its loops. A run's numbers depend neither
-// on the machine's timing nor on `threads`: the pair pass's chunks are fixed
-// by the particle count (force_pass.hpp).
+// `threads` for its loops. A run's numbers depend neither on the machine's
+// timing nor on the threads: the pair pass's chunks are fixed by the
+// particle count (force_pass.hpp), and one thread gives what all give.
 // Given the last pass of the run that left `state` (a snapshot's), prepare()
 // takes it instead of a force pass on the state, so that the steps are that
 // run's to the last bit; a last pass that lacks what this scheme reads
 // (another scheme's, or none) is recomputed.
 std::unique_ptr<Simulation> make_simulation(const Scene& scene, ParticleState state, double time, long step,
-                                            int threads = 1, LastPass last = {});
+                                            ThreadSetting threads = {}, LastPass last = {});
 
 struct RunReport {
   long steps = 0;

@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "scheme/thread_choice.hpp"
 #include "scheme/thread_pool.hpp"
 
 namespace sphtube {
@@ -28,16 +30,31 @@ inline constexpr std::size_t kPiecesPerThread = 1;
 
 enum class Schedule { kStatic, kDynamic };
 
-// A run's threads: copies share one pool (thread_pool.hpp).
+// A run's threads: copies share one pool (thread_pool.hpp) and one choice.
+// With `measured`, the run's steps go on all `count` threads or on one,
+// whichever it measures faster (thread_choice.hpp; after_step() tells it a
+// step's time); otherwise always on all. The loops' results are the same
+// on one thread as on all.
 class Threads {
  public:
-  explicit Threads(int count)
-      : count_(count < 1 ? 1 : count), pool_(count_ > 1 ? std::make_shared<ThreadPool>(count_) : nullptr) {}
+  explicit Threads(int count, bool measured = false)
+      : count_(count < 1 ? 1 : count), team_(count_ > 1 ? std::make_shared<Team>(count_, measured) : nullptr) {}
   int count() const noexcept { return count_; }
+
+  // The wall time of a step just done, for the choice between one thread
+  // and all.
+  void after_step(double seconds) const noexcept {
+    if (team_ && team_->choice) team_->choice->after_step(seconds);
+  }
+  // Steps the choice put on one thread.
+  long steps_on_one() const noexcept {
+    if (!team_) return 0;
+    return team_->choice ? team_->choice->steps_on_one() : 0;
+  }
 
   template <class Body>
   void parallel_for(std::size_t begin, std::size_t end, Body&& body) const {
-    if (count_ == 1) {
+    if (serial()) {
       for (std::size_t i = begin; i < end; ++i) body(i);
       return;
     }
@@ -46,19 +63,21 @@ class Threads {
       const Pieces& pieces;
       Body& body;
     } context{pieces, body};
-    pool_->run(pieces.count, [](void* c, std::size_t piece) {
+    team_->pool.run(pieces.count, [](void* c, std::size_t piece) {
       auto& [cut_at, loop_body] = *static_cast<Context*>(c);
       for (std::size_t i = cut_at.first(piece); i < cut_at.first(piece + 1); ++i) loop_body(i);
     }, &context);
   }
 
   // body(i, acc) folds particle i into its piece's accumulator; `combine`
-  // joins the pieces' in piece order, so the result does not depend on the
-  // threads. kDynamic: pieces of kDynamicChunk, for loops whose iterations
-  // differ in cost.
+  // joins the pieces' in piece order. One thread folds the whole range into
+  // one accumulator, so a loop whose result must not depend on the threads
+  // (every loop of a run: a run may put any step on one thread) folds
+  // exactly: a min, a max, a count. kDynamic: pieces of kDynamicChunk, for
+  // loops whose iterations differ in cost.
   template <Schedule kSchedule = Schedule::kStatic, class T, class Body, class Combine>
   T parallel_reduce(std::size_t begin, std::size_t end, T init, Body&& body, Combine&& combine) const {
-    if (count_ == 1) {
+    if (serial()) {
       T acc = init;
       for (std::size_t i = begin; i < end; ++i) body(i, acc);
       return acc;
@@ -70,7 +89,7 @@ class Threads {
       Body& body;
       std::vector<T>& partial;
     } context{pieces, body, partial};
-    pool_->run(pieces.count, [](void* c, std::size_t piece) {
+    team_->pool.run(pieces.count, [](void* c, std::size_t piece) {
       auto& [cut_at, loop_body, sums] = *static_cast<Context*>(c);
       T acc = sums[piece];
       for (std::size_t i = cut_at.first(piece); i < cut_at.first(piece + 1); ++i) loop_body(i, acc);
@@ -82,6 +101,17 @@ class Threads {
   }
 
  private:
+  struct Team {
+    Team(int count, bool measured) : pool(count) {
+      if (measured) choice.emplace();
+    }
+    ThreadPool pool;
+    // none: always all threads. A line of its own: the workers spin on
+    // the pool's, and the choice is written every step.
+    alignas(64) std::optional<ThreadChoice> choice;
+  };
+  bool serial() const noexcept { return !team_ || (team_->choice && !team_->choice->all()); }
+
   // [begin, end) cut into `count` pieces, piece k from first(k).
   struct Pieces {
     std::size_t begin, size, count;
@@ -96,7 +126,7 @@ class Threads {
   }
 
   int count_;
-  std::shared_ptr<ThreadPool> pool_;  // none for one thread
+  std::shared_ptr<Team> team_;  // none for one thread
 };
 
 }  // namespace sphtube

@@ -145,8 +145,8 @@ struct SchemeTable {
 // The simulation of `state` with kernel `Kernel` and the scene's scheme.
 template <class Kernel>
 std::unique_ptr<Simulation> make_sph_scheme(const SceneParams& p, ParticleState state, double time, long step,
-                                            int threads, LastPass last) {
-  const SchemeTable<Kernel> table{p, Threads(threads)};
+                                            ThreadSetting threads, LastPass last) {
+  const SchemeTable<Kernel> table{p, Threads(threads.count, !threads.fixed)};
   if (p.smoothing == SmoothingRule::kAdaptive) {
     auto adaptive = [&]<bool kByNumber>() -> std::unique_ptr<Simulation> {
       using Smoothing = AdaptiveSmoothing<Kernel, kByNumber>;

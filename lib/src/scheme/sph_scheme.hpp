@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -132,6 +133,7 @@ class SphScheme final : public Simulation {
   double dt_min() const override { return scene_.dt_min; }
 
   void step(double t_next) override {
+    const auto started = std::chrono::steady_clock::now();
     const double dt = t_next - time_;
     const auto [first, last] = moving_range();
     // Double buffering: the state and rates the step starts from become
@@ -265,6 +267,7 @@ class SphScheme final : public Simulation {
     thermodynamics_due_ = true;
     boundary_impulse_ += 0.5 * dt * boundary_force_;
     predict_dt_ = 0.0;
+    threads_.after_step(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     if (bad != kNoParticle) check(bad);
   }
 
@@ -294,6 +297,7 @@ class SphScheme final : public Simulation {
   }
   double time() const override { return time_; }
   long step_count() const override { return step_; }
+  long steps_on_one_thread() const override { return threads_.steps_on_one(); }
   Totals totals() const override { return totals_of(s_); }
   double boundary_impulse() const override { return boundary_impulse_; }
   std::pair<std::size_t, std::size_t> moving_range() const override {
