@@ -141,7 +141,7 @@ threads() {
     for k in 1 2 2f; do
       local fixed=()
       [ "$k" = 2f ] && fixed=(--fixed-threads)
-      /usr/bin/time -f "$k %e" -a -o "$tmp/walls" "$sphtube" -q run "$tmp/init.csv" --threads "${k%f}" "${fixed[@]}" \
+      /usr/bin/time -f "$k %e" -a -o "$tmp/walls" "$sphtube" -q run "$tmp/init.csv" --threads "${k%f}" ${fixed[@]+"${fixed[@]}"} \
         > /dev/null
     done
   done

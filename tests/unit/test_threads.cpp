@@ -156,5 +156,7 @@ TEST_CASE("loops on a measured choice of threads run every iteration once", "[un
     threads.after_step(step % 50 < 25 ? 1e-3 : 3e-3);
   }
   CHECK(std::count(seen.begin(), seen.end(), 200) == 1000);
+  // Some steps on one thread, some on all.
   CHECK(threads.steps_on_one() > 0);
+  CHECK(threads.steps_on_one() < 200);
 }

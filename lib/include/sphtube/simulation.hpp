@@ -69,9 +69,10 @@ class Simulation {
 // A run's threads (lib/src/scheme/thread_pool.hpp) for its particle loops:
 // `count` of them, and unless `fixed`, each step on all of them or on one,
 // whichever the run measures faster as it goes
-// (lib/src/scheme/thread_choice.hpp). A count alone is a setting.
+// (lib/src/scheme/thread_choice.hpp). A count alone is a measured setting
+// (sweep's runs are).
 struct ThreadSetting {
-  ThreadSetting(int threads = 1, bool all_always = false) : count(threads), fixed(all_always) {}  // NOLINT: implicit
+  ThreadSetting(int threads = 1, bool fixed_threads = false) : count(threads), fixed(fixed_threads) {}  // NOLINT: implicit
   int count;
   bool fixed;
 };

@@ -7,7 +7,7 @@
 // (a pair belongs to the particle whose scan finds it, so none is done
 // twice). What a pair gives a particle outside the chunk goes to the chunk's
 // halo and is added in afterwards, chunk by chunk, so threads never write the
-// same particle and the sums' order depends on the thread count alone.
+// same particle and the sums' order depends on n alone, not on the threads.
 #pragma once
 
 #include <algorithm>

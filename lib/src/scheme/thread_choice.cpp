@@ -6,6 +6,7 @@ namespace sphtube {
 
 void ThreadChoice::after_step(double seconds) noexcept {
   if (!all_) ++steps_on_one_;
+  if (!(seconds >= 0.0)) return;  // no clock gives it; a NaN would stop every hold
   turn_seconds_ += seconds;
   ++turn_steps_;
   if (turn_steps_ < kTurnSteps || turn_seconds_ < kTurnSeconds) return;
@@ -29,7 +30,7 @@ void ThreadChoice::after_step(double seconds) noexcept {
 }
 
 void ThreadChoice::start_trial() noexcept {
-  all_ = true;
+  all_ = false;
   trial_turns_left_ = kTrialTurns;
   trial_per_step_ = {};
   trial_seconds_ = 0.0;

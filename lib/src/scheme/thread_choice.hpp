@@ -6,10 +6,12 @@
 // Sod at n = 7200, docs/BENCHMARKS.md) and where a step is too short to
 // share (a few hundred particles), and win 1.3x to 1.8x on two free cores.
 // The run times its own steps (wall time: what a user waits for) in turns
-// of kTurnSeconds: a trial is four turns, all threads, one, all, one, so
-// that a change of the step's cost along the run falls on both alike; then
+// of kTurnSeconds: a trial is four turns, one thread, all, one, all, so
+// that a change of the step's cost along the run falls on both alike (and
+// a run shorter than a turn, too small to share, stays on one); then
 // the faster is held for 16 trials' time, doubling to 64 while trials
-// agree, so that the trials' slower turns cost about 1% at most. A turn of
+// agree: the trials' turns on the slower choice are 3% of the time at
+// first and under 1% at the longest hold. A turn of
 // the hold much slower than the trial measured starts a trial at once
 // (another program took a core).
 //
@@ -31,6 +33,7 @@ class ThreadChoice {
   static constexpr double kTurnSeconds = 0.02;
   static constexpr long kTurnSteps = 2;
   static constexpr int kTrialTurns = 4;
+  static_assert(kTrialTurns % 2 == 0, "a trial's turns alternate, as many on one thread as on all");
   // The hold's length in trials' time: the first after a change of choice,
   // and the longest.
   static constexpr double kFirstHold = 16.0;
@@ -51,7 +54,7 @@ class ThreadChoice {
   void start_trial() noexcept;
   void end_trial() noexcept;
 
-  bool all_ = true;
+  bool all_ = false;
   long steps_on_one_ = 0;
   double turn_seconds_ = 0.0;
   long turn_steps_ = 0;

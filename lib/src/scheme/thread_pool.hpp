@@ -2,11 +2,13 @@
 //
 // A loop is cut into pieces that the caller and the workers claim one at a
 // time, so a worker the system has not scheduled yet simply claims none:
-// the others finish the loop without it, and a loaded machine costs a run
-// on two threads about what it costs on one. (libgomp's barrier waits for
+// the others finish the loop without it. (libgomp's barrier waits for
 // every thread of the team: on two busy cores its spinning made a run on
-// two threads 5 to 25 times slower than on one, measured with farm-bench on
-// Sod at n = 7200.) A thread waiting for work or for the last piece spins
+// two threads 5 to 25 times slower than on one, in paired runs of Sod at
+// n = 7200.) A worker the system deschedules in the middle of its piece
+// still holds the loop up for its time slice: with one core busy, two
+// threads take 1.16 of one thread's time, which is why a run measures
+// which is faster (thread_choice.hpp). A thread waiting for work or for the last piece spins
 // for kSpinTime, then sleeps in the kernel (std::atomic::wait, a futex), so
 // an idle run holds no core.
 #pragma once

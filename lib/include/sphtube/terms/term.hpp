@@ -117,6 +117,9 @@ struct TermBase {
   struct Sum {
     void merge(const Sum&) noexcept {}
   };
+  // Limits are joined over the threads' pieces: a merge must be exact (a
+  // min or a max, never a sum), so that one thread gives all threads' bits
+  // (a run may put any step on one, lib/src/scheme/thread_choice.hpp).
   struct Limit {
     void merge(const Limit&) noexcept {}
   };
