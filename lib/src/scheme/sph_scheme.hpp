@@ -183,12 +183,6 @@ class SphScheme final : public Simulation {
     // checked after (order_joints).
     const bool wraps = left_.wraps() || right_.wraps();
     const std::size_t n = s_.size();
-    auto check_order = [&](std::size_t i0, std::size_t i1, Drifted& d) __attribute__((always_inline)) {
-      for (std::size_t i = i0; i < i1; ++i) {
-        if (!std::isfinite(s_.x[i])) d.order.not_finite = std::min(d.order.not_finite, i);
-        if (i > i0 && !(s_.x[i] >= s_.x[i - 1])) d.order.unsorted = std::min(d.order.unsorted, i);
-      }
-    };
     Drifted drifted = threads_.parallel_reduce(
         0, (n + kStepBlock - 1) / kStepBlock, Drifted{},
         [&](std::size_t block, Drifted& d) __attribute__((always_inline)) {
@@ -199,7 +193,7 @@ class SphScheme final : public Simulation {
               one(i);
               d.h_max = std::max(d.h_max, s_.h[i]);
             }
-            if (!wraps) check_order(i0, i1, d);
+            if (!wraps) d.order.scan(s_.x, i0, i1, i0 + 1);
             return;
           }
           const Rates& r = previous_rates_;
@@ -215,12 +209,9 @@ class SphScheme final : public Simulation {
                                                .u_out = &s_.u[i0],
                                                .h_out = &s_.h[i0]},
                                               dt, d.h_max);
-          if (bad != 0.0 && !wraps) check_order(i0, i1, d);
+          if (bad != 0.0 && !wraps) d.order.scan(s_.x, i0, i1, i0 + 1);
         },
-        [](Drifted a, Drifted b) {
-          return Drifted{std::max(a.h_max, b.h_max), FirstBad{std::min(a.order.not_finite, b.order.not_finite),
-                                                              std::min(a.order.unsorted, b.order.unsorted)}};
-        });
+        [](Drifted a, Drifted b) { return Drifted{std::max(a.h_max, b.h_max), a.order.merged(b.order)}; });
     boundary_impulse_ += 0.5 * dt * boundary_force_;
     ++step_;
     time_ = t_next;
@@ -345,6 +336,17 @@ class SphScheme final : public Simulation {
   // before it.
   struct FirstBad {
     std::size_t not_finite = kNoParticle, unsorted = kNoParticle;
+    // Folds in x[i0, i1): a position that is not finite, and from `from`
+    // on, one below the position before it.
+    void scan(const std::vector<double>& x, std::size_t i0, std::size_t i1, std::size_t from) noexcept {
+      for (std::size_t i = i0; i < i1; ++i) {
+        if (!std::isfinite(x[i])) not_finite = std::min(not_finite, i);
+        if (i >= from && !(x[i] >= x[i - 1])) unsorted = std::min(unsorted, i);
+      }
+    }
+    FirstBad merged(const FirstBad& o) const noexcept {
+      return {std::min(not_finite, o.not_finite), std::min(unsorted, o.unsorted)};
+    }
   };
   // What the drift's pass found: the largest new h, the order check.
   struct Drifted {
@@ -367,7 +369,8 @@ class SphScheme final : public Simulation {
   void permute(const std::vector<std::size_t>& order);
   double max_h() const {
     return threads_.parallel_reduce(
-        0, s_.size(), 0.0, [&](std::size_t i, double& h_max) __attribute__((always_inline)) { h_max = std::max(h_max, s_.h[i]); },
+        0, s_.size(), 0.0,
+        [&](std::size_t i, double& h_max) __attribute__((always_inline)) { h_max = std::max(h_max, s_.h[i]); },
         [](double a, double b) { return std::max(a, b); });
   }
   void build_fluid(double width);

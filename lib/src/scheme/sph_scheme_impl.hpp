@@ -16,14 +16,9 @@ void SphScheme<Kernel, Smoothing>::wrap_and_sort(std::optional<FirstBad> checked
         [&](std::size_t block, FirstBad& bad) __attribute__((always_inline)) {
           const std::size_t i0 = block * kStepBlock, i1 = std::min(n, i0 + kStepBlock);
           if (i0 > 0 && i1 - i0 == kStepBlock && order_block(&s_.x[i0]) == 0.0) return;
-          for (std::size_t i = i0; i < i1; ++i) {
-            if (!std::isfinite(s_.x[i])) bad.not_finite = std::min(bad.not_finite, i);
-            if (i > 0 && !(s_.x[i] >= s_.x[i - 1])) bad.unsorted = std::min(bad.unsorted, i);
-          }
+          bad.scan(s_.x, i0, i1, std::max<std::size_t>(i0, 1));
         },
-        [](FirstBad a, FirstBad b) {
-          return FirstBad{std::min(a.not_finite, b.not_finite), std::min(a.unsorted, b.unsorted)};
-        });
+        [](FirstBad a, FirstBad b) { return a.merged(b); });
   }
   const auto [not_finite, unsorted] = *checked;
   // A NaN position would break the sort's ordering: stop here instead.
