@@ -4,6 +4,7 @@
 // this is what shows that no field of the kept buffer is overwritten.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -190,6 +191,39 @@ TEST_CASE("particles that overtake in a step are sorted, at a joint of the drift
       // The particle that moved left is now the left one of the two.
       CHECK(after.v[a] < 0.0);
       CHECK(after.v[a + 1] > 0.0);
+    }
+  }
+}
+
+TEST_CASE("a position that the drift makes not finite stops the step, naming the first such particle",
+          "[regression]") {
+  // A restart's last pass with NaN in dv_dt of particles a and a + 3:
+  // the first kick makes their v NaN, the drift their x. The drift's pass
+  // flags the block (its vector path: 5 in the first block, 40 inside the
+  // second; the scalar loop: 196 in the last, short one of 200 = 6 x 32 +
+  // 8), the scalar recheck finds the first, and the step fails there.
+  for (const std::size_t a : {std::size_t{5}, std::size_t{40}, std::size_t{196}}) {
+    for (const int threads : {1, 2}) {
+      INFO("particle " << a << ", " << threads << " threads");
+      const Scene scene = Scene::load("sod", {"particles.n=200"});
+      const ParticleState s = make_initial_snapshot(scene).particles;
+      const std::size_t n = s.size();
+      LastPass last;
+      last.rates.dv_dt.assign(n, 0.0);
+      last.rates.du_dt.assign(n, 0.0);
+      last.rates.dh_dt.assign(n, 0.0);
+      last.rates.dv_dt[a] = std::numeric_limits<double>::quiet_NaN();
+      last.rates.dv_dt[a + 3] = std::numeric_limits<double>::quiet_NaN();
+      last.dt_allowed = 1e-4;
+      auto sim = make_simulation(scene, s, 0.0, 0, ThreadSetting(threads, true), last);
+      sim->prepare();
+      try {
+        sim->step(1e-4);
+        FAIL("the step did not fail");
+      } catch (const PhysicsError& e) {
+        CHECK(e.particle() == static_cast<long>(a));
+        CHECK(std::string(e.what()).find("position is not finite") != std::string::npos);
+      }
     }
   }
 }
