@@ -158,16 +158,14 @@ TEST_CASE("the kick and drift block's largest h passes over a NaN h as max_h doe
     }
     h[3] = kNaN;
     h[20] = 2.5;
+    const DriftBlock block{x.data(),     v.data(),     u.data(),     h.data(),     dv_dt.data(), du_dt.data(),
+                           nullptr,      x_out.data(), v_out.data(), u_out.data(), h_out.data()};
     double h_max = 0.5;
-    version.kick_drift({x.data(), v.data(), u.data(), h.data(), dv_dt.data(), du_dt.data(), nullptr, x_out.data(),
-                        v_out.data(), u_out.data(), h_out.data()},
-                       1e-3, h_max);
+    version.kick_drift(block, 1e-3, h_max);
     CHECK(h_max == 2.5);
     h[31] = kNaN;  // the last lane too
     h_max = 0.5;
-    version.kick_drift({x.data(), v.data(), u.data(), h.data(), dv_dt.data(), du_dt.data(), nullptr, x_out.data(),
-                        v_out.data(), u_out.data(), h_out.data()},
-                       1e-3, h_max);
+    version.kick_drift(block, 1e-3, h_max);
     CHECK(h_max == 2.5);
   });
 }

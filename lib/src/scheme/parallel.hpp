@@ -73,8 +73,8 @@ class Threads {
   // joins the pieces' in piece order. One thread folds the whole range into
   // one accumulator, so a loop whose result must not depend on the threads
   // (every loop of a run: a run may put any step on one thread) folds
-  // exactly: a min or a max, never a floating-point sum. kDynamic: pieces of kDynamicChunk, for
-  // loops whose iterations differ in cost.
+  // exactly: a min or a max, never a floating-point sum. kDynamic: pieces
+  // of kDynamicChunk, for loops whose iterations differ in cost.
   template <Schedule kSchedule = Schedule::kStatic, class T, class Body, class Combine>
   T parallel_reduce(std::size_t begin, std::size_t end, T init, Body&& body, Combine&& combine) const {
     if (serial()) {

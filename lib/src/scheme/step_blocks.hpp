@@ -4,11 +4,12 @@
 // kick with the step's checks, and wrap_and_sort's order check where
 // periodic ends wrap x after the drift. Each is a loop of fixed length
 // over arrays that cannot overlap, with the checks counted instead of
-// returned from, which GCC vectorises (step_blocks.cpp): built by GCC for x86-64, in a baseline version (two
-// doubles a vector) and an x86-64-v3 one (four), the fastest that the
-// processor runs chosen at the first call. The expressions are the scalar
-// ones (Leapfrog, IdealGas, predicted_h), so the blocks and the scalar
-// loops that take the rest give the same bits. The callers take the scalar
+// returned from, which GCC vectorises (step_blocks.cpp): built by GCC for
+// x86-64, in a baseline version (two doubles a vector) and an x86-64-v3
+// one (four), the fastest that the processor runs chosen at the first
+// call. The expressions are the scalar ones (Leapfrog, IdealGas,
+// predicted_h), so the blocks and the scalar loops that take the rest give
+// the same bits. The callers take the scalar
 // loop for a block that holds a frozen particle, for the last, short one,
 // for wrap_and_sort's first (no x[-1]), and again for a block whose count
 // is not 0, to name the first bad particle with their scalar checks; the
