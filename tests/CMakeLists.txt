@@ -14,6 +14,7 @@ add_executable(sphtube_tests
   unit/test_terms.cpp
   unit/test_banded.cpp
   unit/test_step_blocks.cpp
+  unit/test_force_pass.cpp
   unit/test_threads.cpp
   unit/test_contact_metrics.cpp
   regression/test_conservation.cpp
@@ -47,7 +48,7 @@ add_dependencies(sphtube_tests sphtube sphtube_plugin_netcdf
   sphtube_test_badabi sphtube_test_noentry sphtube_test_badcsv)
 # As the schemes are (lib/CMakeLists.txt), so that the banded sums tested
 # are the vectorised ones and the scalar references compile alike.
-set_source_files_properties(unit/test_banded.cpp unit/test_step_blocks.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(unit/test_banded.cpp unit/test_step_blocks.cpp unit/test_force_pass.cpp PROPERTIES COMPILE_OPTIONS
                             "${SPHTUBE_VECTOR_FLAGS}")
 catch_discover_tests(sphtube_tests)
 

@@ -153,8 +153,8 @@ TEST_CASE("a uniform boost leaves the switched viscosity unchanged across the pe
 }
 
 TEST_CASE("threads share a run without changing its physics", "[conservation][threads]") {
-  // Walls (ghosts at both ends of the pair loop's chunks) and a periodic box
-  // with every optional term on (halo terms of each kind).
+  // Walls (ghosts at both ends of the pair pass's blocks) and a periodic box
+  // with every optional term on (a Sum of each kind in the blocks).
   const std::vector<std::vector<std::string>> setups = {
       {"particles.n=600"},
       {"domain.left=periodic", "domain.right=periodic", "scene.t_end=0.1", "particles.n=600",

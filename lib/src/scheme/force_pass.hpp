@@ -1,16 +1,19 @@
-// The force pass: every pair once, on the run's threads, generic over the
-// scheme's terms (terms/term.hpp). It knows no physics: the terms' inputs,
-// sums and hooks are held in tuples, one column per term, so a new term
-// adds no field here.
+// The force pass: every pair of neighbours, on the run's threads, generic
+// over the scheme's terms (terms/term.hpp). It knows no physics: the terms'
+// inputs, sums and hooks are held in tuples, one column per term, so a new
+// term adds no field here.
 //
-// Each thread takes one chunk of the extended particles and finds its pairs
-// (a pair belongs to the particle whose scan finds it, so none is done
-// twice). What a pair gives a particle outside the chunk goes to the chunk's
-// halo and is added in afterwards, chunk by chunk, so threads never write the
-// same particle and the sums' order depends on n alone, not on the threads.
+// Banded (issue 10): in sorted 1D order a particle's neighbours are the next
+// and the previous few, so a block of particles takes its pairs offset by
+// offset, in loops that GCC vectorises, and each particle gathers its own
+// shares. No particle is written by two blocks, and the order in which a
+// particle's shares are added is fixed by the particle alone, so that 1, 2
+// or N threads give the same bits.
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cstddef>
 #include <functional>
 #include <span>
@@ -72,29 +75,83 @@ struct Column<T, true> {
   const T& operator[](std::size_t) const noexcept { return value; }
 };
 
-// Particles per chunk of the pair pass: a chunk's halo (the few particles
-// beyond its ends that its pairs reach) is small beside it, and from about
-// a thousand particles up two threads get a chunk each.
-inline constexpr std::size_t kPairChunk = 512;
+// Particles per block of the pair pass.
+inline constexpr std::size_t kPairBlock = 32;
+
+// The banded blocks have an x86-64-v3 version (four doubles a vector) beside
+// the baseline one (two), chosen when the pass is made, as the density's.
+#if defined(__x86_64__)
+#define SPHTUBE_BANDED_PAIRS_V3 1
+#else
+#define SPHTUBE_BANDED_PAIRS_V3 0
+#endif
+
+// A term's Sum as the banded loops hold it: one array of lanes per double
+// of the Sum, so that a loop over the lanes reads and writes doubles, which
+// GCC vectorises (it vectorises no copy of a struct). A Sum is empty or
+// made of doubles alone, with every one 0 in Sum{} (the identity of its
+// merge), which the static_asserts check.
+template <class S, std::size_t kLanes>
+struct SumLanes {
+  static constexpr std::size_t kWords = std::is_empty_v<S> ? 0 : sizeof(S) / sizeof(double);
+  using Words = std::array<double, kWords>;
+  static_assert(std::is_empty_v<S> || (std::is_trivially_copyable_v<S> && sizeof(S) == kWords * sizeof(double)));
+  static_assert(std::is_empty_v<S> || std::bit_cast<Words>(S{}) == Words{}, "Sum{} must be all zeros");
+  std::array<std::array<double, kLanes>, kWords> word;
+
+  [[gnu::always_inline]] void put(std::size_t lane, const S& sum, bool keep) noexcept {
+    if constexpr (kWords > 0) {
+      const Words w = std::bit_cast<Words>(sum);
+      for (std::size_t c = 0; c < kWords; ++c) word[c][lane] = keep ? w[c] : 0.0;
+    }
+  }
+  [[gnu::always_inline]] S get(std::size_t lane) const noexcept {
+    if constexpr (kWords > 0) {
+      Words w;
+      for (std::size_t c = 0; c < kWords; ++c) w[c] = word[c][lane];
+      return std::bit_cast<S>(w);
+    } else {
+      return S{};
+    }
+  }
+};
 
 template <class Kernel, class... Terms>
 class ForcePassOf final : public ForcePass {
   using Index = std::index_sequence_for<Terms...>;
   using Sums = std::tuple<typename Terms::Sum...>;
   using Limits = std::tuple<typename Terms::Limit...>;
+  static constexpr std::size_t kB = kPairBlock;
 
-  // What one chunk's pairs give the few particles just outside it.
-  struct Halo {
-    struct Entry {
-      RateSum rates;
-      Sums sums;
-    };
-    std::size_t lo = 0, hi = 0;
-    std::vector<Entry> left, right;  // left[d]: particle lo - 1 - d; right[d]: hi + d
+  // One pair's shares.
+  struct PairOut {
+    PairForce force;
+    Sums sum_i, sum_j;
+  };
+  // A block's pairs at one offset d: slot kB + b holds the pair of
+  // particles k0 + b and k0 + b + d, slot kB - d + b (b < d) the pair of
+  // k0 + b - d and k0 + b, so that particle k0 + b finds its right pair at
+  // kB + b and its left one at kB + b - d. The pair of two particles that
+  // are not neighbours is held as zero shares.
+  struct Slots {
+    std::array<double, 2 * kB> force, heat_i, heat_j;
+    std::tuple<SumLanes<typename Terms::Sum, 2 * kB>...> sum_i, sum_j;
+    template <std::size_t... I>
+    [[gnu::always_inline]] void put(std::size_t s, const PairOut& out, bool in, std::index_sequence<I...>) noexcept {
+      force[s] = in ? out.force.force : 0.0;
+      heat_i[s] = in ? out.force.heat_i : 0.0;
+      heat_j[s] = in ? out.force.heat_j : 0.0;
+      (std::get<I>(sum_i).put(s, std::get<I>(out.sum_i), in), ...);
+      (std::get<I>(sum_j).put(s, std::get<I>(out.sum_j), in), ...);
+    }
   };
 
  public:
-  ForcePassOf(Threads threads, Terms... terms) : threads_(threads), terms_(std::move(terms)...) {}
+  ForcePassOf(Threads threads, Terms... terms) : threads_(threads), terms_(std::move(terms)...) {
+#if SPHTUBE_BANDED_PAIRS_V3
+    if (__builtin_cpu_supports("x86-64-v3")) block_ = &ForcePassOf::block_v3;
+#endif
+  }
 
   void init(ParticleState& s) override {
     std::apply([&](auto&... term) { (term.init(s), ...); }, terms_);
@@ -119,12 +176,20 @@ class ForcePassOf final : public ForcePass {
   }
   bool smoothed_pressure() const override { return (Terms::kSmoothedPressure || ...); }
 
+  // For the tests: the pairs alone (after prepare), what they left extended
+  // particle k, and the baseline blocks instead of the x86-64-v3 ones.
+  void pairs_only(const Fluid& f) { pairs(f); }
+  const RateSum& rates(std::size_t k) const noexcept { return rates_[k]; }
+  Sums sums(std::size_t k) const noexcept {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) { return Sums{std::get<I>(sums_)[k]...}; }(Index{});
+  }
+  void use_baseline_blocks() noexcept { block_ = &ForcePassOf::block_baseline; }
+
  private:
   template <std::size_t... I>
   void prepare(const ParticleState& s, const Fluid& f, std::index_sequence<I...>) {
     const std::size_t n = f.size();
     resize_extended(rates_, n);  // not assign(n, ...), which reallocates whenever n grows
-    std::fill(rates_.begin(), rates_.end(), RateSum{});
     (std::get<I>(inputs_).resize(n), ...);
     (std::get<I>(sums_).resize(n), ...);
     threads_.parallel_for(0, n, [&](std::size_t k) __attribute__((always_inline)) {
@@ -132,82 +197,178 @@ class ForcePassOf final : public ForcePass {
       ((std::get<I>(inputs_)[k] = input_of(std::get<I>(terms_), s, i, f, k)), ...);
       ((std::get<I>(sums_)[k] = start_of(std::get<I>(terms_), f, k)), ...);
     });
+    // The largest reach (a max, exact on any number of threads); support h
+    // rises with h, so it is support times the largest h.
+    const double h_max = threads_.parallel_reduce(
+        0, n, 0.0, [&](std::size_t k, double& acc) { acc = std::max(acc, f.h[k]); },
+        [](double a, double b) { return std::max(a, b); });
+    reach_max_ = f.support * h_max;
   }
 
-  // The pairs, chunk by chunk. The chunks are fixed by n, not by the
-  // threads, and the halos are drained in chunk order, so that every sum
-  // adds its shares in one order and 1, 2 or N threads give the same bits.
+  // The pairs, block by block. Each particle gathers its own shares (no
+  // scatter: a pair at a block's edge is computed by both blocks), in an
+  // order fixed by the particle alone: for d = 1, 2, ... the pair with
+  // k + d, then the pair with k - d. So the blocks are independent, and 1,
+  // 2 or N threads give the same bits.
   void pairs(const Fluid& f) {
-    const std::size_t n = f.size();
-    const std::size_t chunks = std::max<std::size_t>(1, (n + kPairChunk / 2) / kPairChunk);
-    halos_.resize(chunks);
-    for (std::size_t c = 0; c < chunks; ++c) {
-      halos_[c].lo = n * c / chunks;
-      halos_[c].hi = n * (c + 1) / chunks;
-    }
-    threads_.parallel_for(0, chunks, [&](std::size_t c) { scan(f, halos_[c]); });
-    // The terms each chunk gave particles outside it, in chunk order.
-    for (Halo& halo : halos_) drain(halo, Index{});
+    const std::size_t blocks = (f.size() + kB - 1) / kB;
+    threads_.parallel_for(0, blocks, [&](std::size_t c) { (this->*block_)(f, c * kB); });
   }
 
-  // The pairs that the particles of one chunk find. (flatten: the terms,
-  // the kernel and the deposits inlined into one loop, as if written by hand.)
-  [[gnu::flatten]] void scan(const Fluid& f, Halo& halo) {
-    for_each_pair(std::span<const double>(f.layer.x), std::span<const double>(f.h), f.support, halo.lo, halo.hi,
-                  [&](std::size_t i, std::size_t j) { interact(f, halo, i, j, Index{}); });
-  }
-
+  // The pair of extended particles i < j, with the terms inlined into one
+  // loop body; and whether they are neighbours (as for_each_pair has it:
+  // x_j - x_i below either particle's reach).
   template <std::size_t... I>
-  [[gnu::always_inline]] void interact(const Fluid& f, Halo& halo, std::size_t i, std::size_t j,
-                                       std::index_sequence<I...>) {
+  [[gnu::always_inline]] PairOut pair_of(const Fluid& f, std::size_t i, std::size_t j,
+                                         std::index_sequence<I...>) const noexcept {
     const Pair pr = make_pair<Kernel>(f, i, j);
-    PairForce force;
-    Sums sum_i, sum_j;
-    (std::get<I>(terms_).pair(pr, std::get<I>(inputs_)[i], std::get<I>(inputs_)[j], force, std::get<I>(sum_i),
-                              std::get<I>(sum_j)),
+    PairOut out;
+    (std::get<I>(terms_).pair(pr, std::get<I>(inputs_)[i], std::get<I>(inputs_)[j], out.force,
+                              std::get<I>(out.sum_i), std::get<I>(out.sum_j)),
      ...);
-    const double m_i = f.m[i], m_j = f.m[j];
-    deposit(halo, i, RateSum{-(m_j * force.force), m_j * force.heat_i}, sum_i, Index{});
-    deposit(halo, j, RateSum{m_i * force.force, m_i * force.heat_j}, sum_j, Index{});
+    return out;
+  }
+  [[gnu::always_inline]] static bool neighbours(const Fluid& f, std::size_t i, std::size_t j) noexcept {
+    const double r = f.layer.x[j] - f.layer.x[i];
+    return (r < f.support * f.h[i]) | (r < f.support * f.h[j]);
+  }
+  template <std::size_t... I>
+  [[gnu::always_inline]] static void merge(Sums& acc, const Sums& add, std::index_sequence<I...>) noexcept {
+    (std::get<I>(acc).merge(std::get<I>(add)), ...);
   }
 
-  // Adds one pair's share to particle k: straight into the columns when k
-  // is in the chunk at work, else into the chunk's halo.
-  template <std::size_t... I>
-  [[gnu::always_inline]] void deposit(Halo& halo, std::size_t k, const RateSum& rates, const Sums& sums,
-                                      std::index_sequence<I...>) {
-    if (k >= halo.lo && k < halo.hi) [[likely]] {
-      rates_[k].merge(rates);
-      (std::get<I>(sums_)[k].merge(std::get<I>(sums)), ...);
-      return;
+  // The widest offset at which a particle of [k0, k1) can have a neighbour.
+  // A particle farther than the largest reach from the whole block is no
+  // neighbour of it, which bounds a window [a, e); within it no pair is
+  // wider than the window's largest reach. Exact, so that masking stands
+  // for the scan's end; a band of 0 means no pairs.
+  [[gnu::always_inline]] std::size_t band_of(const Fluid& f, std::size_t k0, std::size_t k1) const noexcept {
+    const std::size_t n = f.size();
+    const double* x = f.layer.x.data();
+    std::size_t a = k0, e = k1;
+    while (a > 0 && x[k0] - x[a - 1] < reach_max_) --a;
+    while (e < n && x[e] - x[k1 - 1] < reach_max_) ++e;
+    double h_w = 0.0;
+    for (std::size_t k = a; k < e; ++k) h_w = std::max(h_w, f.h[k]);
+    const double reach_w = f.support * h_w;
+    // at offset d + 1 a pair is no narrower than at d, so the first offset
+    // with none in the block ends the band
+    if (k1 - k0 == kB && k0 >= kB && k0 + 2 * kB <= n) {
+      // a whole block inside the arrays, offsets up to kB: a loop without
+      // bounds tests, which GCC vectorises (a wider band takes the loop below)
+      const double* xk = x + k0;
+      for (std::size_t d = 1; d <= kB; ++d) {
+        const double *right = xk + d, *left = xk - d;
+        std::size_t inside = 0;
+        for (std::size_t b = 0; b < kB; ++b)
+          inside += static_cast<std::size_t>(right[b] - xk[b] < reach_w) +
+                    static_cast<std::size_t>(xk[b] - left[b] < reach_w);
+        if (inside == 0) return d - 1;
+      }
     }
-    add_to_halo(halo, k, rates, sums, Index{});
+    std::size_t band = 0;
+    for (std::size_t d = 1; d < n; ++d) {
+      bool any = false;
+      for (std::size_t k = k0; k < k1; ++k)
+        any |= (k + d < n && x[k + d] - x[k] < reach_w) || (k >= d && x[k] - x[k - d] < reach_w);
+      if (!any) break;
+      band = d;
+    }
+    return band;
+  }
+
+  // One block of particles from k0: banded when it is whole and its band
+  // stays inside the arrays and within a block, else particle by particle.
+  // The two give the same bits: the same pairs in the same order, with the
+  // same expressions (the scheme files are built with -ffp-contract=off).
+  [[gnu::always_inline]] void block(const Fluid& f, std::size_t k0) {
+    const std::size_t n = f.size();
+    const std::size_t k1 = std::min(k0 + kB, n);
+    const std::size_t band = band_of(f, k0, k1);
+    if (k1 - k0 == kB && band <= kB && k0 >= band && k1 + band <= n)
+      banded_block(f, k0, band, Index{});
+    else
+      scalar_block(f, k0, k1, band, Index{});
+  }
+  [[gnu::flatten, gnu::optimize("no-tree-sink")]] void block_baseline(const Fluid& f, std::size_t k0) { block(f, k0); }
+#if SPHTUBE_BANDED_PAIRS_V3
+  [[gnu::target("arch=x86-64-v3"), gnu::flatten, gnu::optimize("no-tree-sink")]] void block_v3(const Fluid& f, std::size_t k0) { block(f, k0); }
+#endif
+
+  // The loops over the block have a fixed trip count and no branch (the
+  // pairs of non-neighbours zeroed, not skipped), so that GCC vectorises
+  // them (-fopt-info-vec). A zero share changes no sum: a sum of these
+  // shares, started at +0.0, is never -0.0, and a v_sig max started at
+  // cs >= 0 is not moved by 0.
+  template <std::size_t... I>
+  [[gnu::always_inline]] void banded_block(const Fluid& f, std::size_t k0, std::size_t band,
+                                           std::index_sequence<I...> seq) {
+    const double* m = f.m.data();
+    std::array<double, kB> dv{}, du{};
+    std::tuple<SumLanes<typename Terms::Sum, kB>...> acc;
+    for (std::size_t b = 0; b < kB; ++b) (std::get<I>(acc).put(b, std::get<I>(sums_)[k0 + b], true), ...);
+    Slots slots;
+    for (std::size_t d = 1; d <= band; ++d) {
+      for (std::size_t b = 0; b < kB; ++b) {
+        const std::size_t i = k0 + b, j = i + d;
+        slots.put(kB + b, pair_of(f, i, j, seq), neighbours(f, i, j), seq);
+      }
+      for (std::size_t b = 0; b < d; ++b) {
+        const std::size_t i = k0 + b - d, j = k0 + b;
+        slots.put(kB - d + b, pair_of(f, i, j, seq), neighbours(f, i, j), seq);
+      }
+      for (std::size_t b = 0; b < kB; ++b) {
+        const std::size_t k = k0 + b, r = kB + b, l = kB + b - d;
+        dv[b] += -(m[k + d] * slots.force[r]);
+        du[b] += m[k + d] * slots.heat_i[r];
+        dv[b] += m[k - d] * slots.force[l];
+        du[b] += m[k - d] * slots.heat_j[l];
+        (merge_lane(std::get<I>(acc), b, std::get<I>(slots.sum_i), r, std::get<I>(slots.sum_j), l), ...);
+      }
+    }
+    for (std::size_t b = 0; b < kB; ++b) {
+      rates_[k0 + b] = RateSum{dv[b], du[b]};
+      ((std::get<I>(sums_)[k0 + b] = std::get<I>(acc).get(b)), ...);
+    }
+  }
+  // Lane b of a block's sum merges the right pair's share, then the left's.
+  template <class S>
+  [[gnu::always_inline]] static void merge_lane(SumLanes<S, kB>& acc, std::size_t b, const SumLanes<S, 2 * kB>& right,
+                                                std::size_t r, const SumLanes<S, 2 * kB>& left,
+                                                std::size_t l) noexcept {
+    if constexpr (SumLanes<S, kB>::kWords > 0) {
+      S sum = acc.get(b);
+      sum.merge(right.get(r));
+      sum.merge(left.get(l));
+      acc.put(b, sum, true);
+    }
   }
 
   template <std::size_t... I>
-  [[gnu::noinline]] void add_to_halo(Halo& halo, std::size_t k, const RateSum& rates, const Sums& sums,
-                                     std::index_sequence<I...>) {
-    std::vector<typename Halo::Entry>& side = k < halo.lo ? halo.left : halo.right;
-    const std::size_t d = k < halo.lo ? halo.lo - 1 - k : k - halo.hi;
-    if (side.size() <= d) side.resize(d + 1);
-    typename Halo::Entry& entry = side[d];
-    entry.rates.merge(rates);
-    (std::get<I>(entry.sums).merge(std::get<I>(sums)), ...);
-  }
-
-  template <std::size_t... I>
-  void drain(Halo& halo, std::index_sequence<I...>) {
-    auto add = [&](std::size_t k, const typename Halo::Entry& entry) {
-      rates_[k].merge(entry.rates);
-      (std::get<I>(sums_)[k].merge(std::get<I>(entry.sums)), ...);
-    };
-    for (std::size_t d = 0; d < halo.left.size(); ++d) add(halo.lo - 1 - d, halo.left[d]);
-    for (std::size_t d = 0; d < halo.right.size(); ++d) add(halo.hi + d, halo.right[d]);
-    // Emptied, not only zeroed: the chunks move with n, and an entry kept
-    // from an earlier pass can name a particle past the end (the last
-    // chunk's, once fewer ghosts make fewer chunks).
-    halo.left.clear();
-    halo.right.clear();
+  [[gnu::always_inline]] void scalar_block(const Fluid& f, std::size_t k0, std::size_t k1, std::size_t band,
+                                           std::index_sequence<I...> seq) {
+    const std::size_t n = f.size();
+    const double* m = f.m.data();
+    for (std::size_t k = k0; k < k1; ++k) {
+      RateSum rate;
+      Sums acc{std::get<I>(sums_)[k]...};
+      for (std::size_t d = 1; d <= band; ++d) {
+        if (k + d < n && neighbours(f, k, k + d)) {
+          const PairOut out = pair_of(f, k, k + d, seq);
+          rate.dv_dt += -(m[k + d] * out.force.force);
+          rate.du_dt += m[k + d] * out.force.heat_i;
+          merge(acc, out.sum_i, seq);
+        }
+        if (k >= d && neighbours(f, k - d, k)) {
+          const PairOut out = pair_of(f, k - d, k, seq);
+          rate.dv_dt += m[k - d] * out.force.force;
+          rate.du_dt += m[k - d] * out.force.heat_j;
+          merge(acc, out.sum_j, seq);
+        }
+      }
+      rates_[k] = rate;
+      ((std::get<I>(sums_)[k] = std::get<I>(acc)), ...);
+    }
   }
 
   // Per real particle: the rates (frozen particles keep their state), the
@@ -239,7 +400,8 @@ class ForcePassOf final : public ForcePass {
   std::tuple<Column<typename Terms::Input>...> inputs_;
   std::tuple<Column<typename Terms::Sum>...> sums_;
   std::vector<RateSum> rates_;
-  std::vector<Halo> halos_;  // one per chunk
+  double reach_max_ = 0.0;  // support times the largest h of the extended particles
+  void (ForcePassOf::*block_)(const Fluid&, std::size_t) = &ForcePassOf::block_baseline;
 };
 
 }  // namespace sphtube

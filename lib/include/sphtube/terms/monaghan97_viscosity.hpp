@@ -22,10 +22,12 @@ struct Monaghan97Viscosity : TermBase {
   }
   // Pi_ij of the approach speed w (the pair's w_ij, or the jump between
   // reconstructed states: reconstructed_dissipation.hpp)
+  // (Computed for every pair and then selected, so that the banded pair
+  // loop has no branch: force_pass.hpp.)
   static double pi_of(const Pair& pr, double w, double alpha_ij, double beta) noexcept {
-    if (w >= 0.0) return 0.0;
     const double v_sig = pr.f.cs[pr.i] + pr.f.cs[pr.j] - beta * w;
-    return -0.5 * alpha_ij * v_sig * w / (0.5 * (pr.f.rho[pr.i] + pr.f.rho[pr.j]));
+    const double pi = -0.5 * alpha_ij * v_sig * w / (0.5 * (pr.f.rho[pr.i] + pr.f.rho[pr.j]));
+    return w >= 0.0 ? 0.0 : pi;
   }
   static double pi_ij(const Pair& pr, double alpha_ij, double beta) noexcept {
     return pi_of(pr, pr.w_ij, alpha_ij, beta);

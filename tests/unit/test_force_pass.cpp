@@ -1,0 +1,170 @@
+// The banded pair pass (lib/src/scheme/force_pass.hpp) against an O(N^2)
+// oracle: every pair of every particle tested with for_each_pair's
+// neighbour test, the shares added in the order the pass promises (for
+// d = 1, 2, ...: the pair with k + d, then with k - d), with the same terms.
+// The same bits are asserted, for the baseline blocks and the x86-64-v3
+// ones, on 1 and 2 threads, on particles whose spacing jumps (so that the
+// bands are wide on one side and the partner's reach, not the particle's
+// own, decides some pairs) and whose h wanders. Compiled with the schemes'
+// options (tests/CMakeLists.txt).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <tuple>
+#include <utility>
+
+#include "scheme/force_pass.hpp"
+#include "sphtube/kernel.hpp"
+#include "sphtube/terms/courant_condition.hpp"
+#include "sphtube/terms/grad_h_force.hpp"
+#include "sphtube/terms/monaghan97_viscosity.hpp"
+#include "sphtube/terms/velocity_divergence.hpp"
+
+using namespace sphtube;
+
+namespace {
+
+constexpr std::size_t kParticles = 300;
+
+// Spacing 0.01 for the first half (from x = -1) and `ratio` times that for
+// the second, each position moved by a fifth of its spacing; masses within
+// 20% of 0.01; h = eta dx (1 + 0.3 sin k); v, p, rho and cs varied so that
+// pairs approach and recede. Particle `wide` gets h = 12 eta dx, a reach
+// of 29 spacings: a partner whose reach, not the particle's, makes pairs
+// at wide offsets. At 40 or 118 it is 24 or 23 spacings beyond the ends of
+// the block of 32 from particle 64, which must look that far to find it.
+template <class Kernel>
+Fluid make_fluid(double ratio, std::size_t wide_k) {
+  Fluid f(Kernel::kSupport);
+  double x = -1.0;
+  for (std::size_t k = 0; k < kParticles; ++k) {
+    const double dx = k < kParticles / 2 ? 0.01 : 0.01 * ratio;
+    const double kd = static_cast<double>(k);
+    f.layer.x.push_back(x + 0.2 * dx * std::sin(3.7 * kd));
+    f.m.push_back(0.01 * (1.0 + 0.2 * std::cos(1.3 * kd)));
+    const bool wide = k == wide_k;
+    f.h.push_back(Kernel::kEtaDefault * dx * (wide ? 12.0 : 1.0 + 0.3 * std::sin(kd)));
+    f.inv_h.push_back(1.0 / f.h.back());
+    f.v.push_back(0.3 * std::sin(0.9 * kd));
+    f.rho.push_back(1.0 + 0.5 * std::cos(0.7 * kd));
+    f.p.push_back(0.8 + 0.3 * std::sin(1.1 * kd));
+    f.cs.push_back(std::sqrt(1.4 * f.p.back() / f.rho.back()));
+    f.omega.push_back(1.0 + 0.05 * std::cos(2.3 * kd));
+    f.u.push_back(f.p.back() / (0.4 * f.rho.back()));
+    x += dx;
+  }
+  f.layer.first_real = 0;
+  f.layer.n_real = kParticles;
+  return f;
+}
+
+using Viscosity = Monaghan97Viscosity<ConstantAlpha>;
+using Pass = ForcePassOf<KernelM4, GradHForce, Viscosity, VelocityDivergence, CourantCondition, ForceCondition>;
+
+struct Terms {
+  GradHForce force{};
+  Viscosity viscosity{{}, ConstantAlpha{1.0}, 2.0};
+  VelocityDivergence div_v{{}, true, false, {}};
+  CourantCondition courant{{}, 0.3, 2.0, false};
+  ForceCondition force_condition{{}, 0.0};
+};
+
+Pass make_pass(int threads, const Terms& t) {
+  return Pass(Threads(threads), t.force, t.viscosity, t.div_v, t.courant, t.force_condition);
+}
+
+struct Expected {
+  RateSum rates;
+  double div_sum, v_sig;
+};
+
+// The oracle's shares of pair (i, j), i < j, to particle k (i or j).
+void add_pair(const Fluid& f, const Terms& t, const ParticleState& s, std::size_t i, std::size_t j, std::size_t k,
+              Expected& e) {
+  const Pair pr = make_pair<KernelM4>(f, i, j);
+  PairForce out;
+  TermBase::Sum none_i, none_j;
+  VelocityDivergence::Sum div_i, div_j;
+  CourantCondition::Sum sig_i, sig_j;
+  t.force.pair(pr, t.force.input(s, i, f, i), t.force.input(s, j, f, j), out, none_i, none_j);
+  t.viscosity.pair(pr, t.viscosity.input(s, i, f, i), t.viscosity.input(s, j, f, j), out, none_i, none_j);
+  t.div_v.pair(pr, {}, {}, out, div_i, div_j);
+  t.courant.pair(pr, {}, {}, out, sig_i, sig_j);
+  if (k == i) {
+    e.rates.dv_dt += -(f.m[j] * out.force);
+    e.rates.du_dt += f.m[j] * out.heat_i;
+    e.div_sum += div_i.sum;
+    e.v_sig = std::max(e.v_sig, sig_i.v_sig);
+  } else {
+    e.rates.dv_dt += f.m[i] * out.force;
+    e.rates.du_dt += f.m[i] * out.heat_j;
+    e.div_sum += div_j.sum;
+    e.v_sig = std::max(e.v_sig, sig_j.v_sig);
+  }
+}
+
+bool neighbours(const Fluid& f, std::size_t i, std::size_t j) {
+  const double r = f.layer.x[j] - f.layer.x[i];
+  return r < f.support * f.h[i] || r < f.support * f.h[j];
+}
+
+Expected oracle(const Fluid& f, const Terms& t, const ParticleState& s, std::size_t k, std::size_t& widest) {
+  Expected e{{}, 0.0, f.cs[k]};
+  for (std::size_t d = 1; d < f.size(); ++d) {
+    if (k + d < f.size() && neighbours(f, k, k + d)) {
+      add_pair(f, t, s, k, k + d, k, e);
+      widest = std::max(widest, d);
+    }
+    if (k >= d && neighbours(f, k - d, k)) {
+      add_pair(f, t, s, k - d, k, k, e);
+      widest = std::max(widest, d);
+    }
+  }
+  return e;
+}
+
+void check_pass(double ratio, std::size_t wide, bool baseline, int threads) {
+  const Fluid f = make_fluid<KernelM4>(ratio, wide);
+  ParticleState s;
+  s.resize(kParticles);
+  const Terms t;
+  Pass pass = make_pass(threads, t);
+  if (baseline) pass.use_baseline_blocks();
+  pass.prepare(s, f);
+  pass.pairs_only(f);
+  std::size_t widest = 0;
+  for (std::size_t k = 0; k < kParticles; ++k) {
+    const Expected e = oracle(f, t, s, k, widest);
+    const auto sums = pass.sums(k);
+    INFO("spacing ratio " << ratio << ", wide particle " << wide << (baseline ? ", baseline" : ", best") << " blocks, " << threads
+                          << " threads, particle " << k);
+    CHECK(pass.rates(k).dv_dt == e.rates.dv_dt);
+    CHECK(pass.rates(k).du_dt == e.rates.du_dt);
+    CHECK(std::get<2>(sums).sum == e.div_sum);
+    CHECK(std::get<3>(sums).v_sig == e.v_sig);
+  }
+  // The fluid has what the test is for: bands of tens of offsets near the
+  // jump and the wide particle (beyond a block's 32 at the larger ratio).
+  CHECK(widest > (ratio > 20.0 ? kPairBlock : 10));
+}
+
+}  // namespace
+
+TEST_CASE("the banded pair pass gives each particle the oracle's sums to the bit", "[force_pass]") {
+  for (const double ratio : {1.0, 8.0, 40.0})
+    for (const std::size_t wide : {40, 118})
+      for (const bool baseline : {false, true})
+        for (const int threads : {1, 2}) check_pass(ratio, wide, baseline, threads);
+}
+
+TEST_CASE("a zero Sum is the identity of each term's merge", "[force_pass]") {
+  // The banded blocks merge a zero Sum for two particles that are not
+  // neighbours (SumLanes); the sums they merge into start at 0 or at cs.
+  VelocityDivergence::Sum div{0.25};
+  div.merge({});
+  CHECK(div.sum == 0.25);
+  CourantCondition::Sum sig{0.5};
+  sig.merge({});
+  CHECK(sig.v_sig == 0.5);
+}
