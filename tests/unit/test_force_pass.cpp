@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <tuple>
 #include <utility>
 
@@ -67,7 +68,7 @@ struct Terms {
   Viscosity viscosity{{}, ConstantAlpha{1.0}, 2.0};
   VelocityDivergence div_v{{}, true, false, {}};
   CourantCondition courant{{}, 0.3, 2.0, false};
-  ForceCondition force_condition{{}, 0.0};
+  ForceCondition force_condition{{}, 0.25};
 };
 
 Pass make_pass(int threads, const Terms& t) {
@@ -156,6 +157,52 @@ TEST_CASE("the banded pair pass gives each particle the oracle's sums to the bit
     for (const std::size_t wide : {40, 118})
       for (const bool baseline : {false, true})
         for (const int threads : {1, 2}) check_pass(ratio, wide, baseline, threads);
+}
+
+TEST_CASE("the pass's end gives the moving particles' rates, dh/dt and the conditions' step", "[force_pass]") {
+  // After the pairs, per real particle (no ghosts here, so extended k = i):
+  // the rates of the moving ones and 0 for the frozen ends, dh/dt = h div v,
+  // and the step min(C min h / v_sig, C_F sqrt(min h / |a|)) over the
+  // moving particles (courant_condition.hpp). C_F = 0.25 leaves the Courant
+  // condition binding, 0.1 the force condition; the frozen end from
+  // particle 120 holds the particles whose conditions would be tighter still
+  // (near the wide particle and the jump).
+  const Fluid f = make_fluid<KernelM4>(8.0, 118);
+  ParticleState s;
+  s.resize(kParticles);
+  s.h = f.h;
+  Rates rates;
+  rates.resize(kParticles);
+  for (const double factor : {0.25, 0.1}) {
+    Terms t;
+    t.force_condition.factor = factor;
+    for (const int threads : {1, 2}) {
+      Pass pass = make_pass(threads, t);
+      pass.prepare(s, f);
+      constexpr std::size_t kFirst = 7, kLast = 120;
+      TermContext ctx{s, rates, f, kFirst, kLast};
+      const double dt = pass.run(ctx);
+      constexpr double kNone = std::numeric_limits<double>::infinity();
+      double h_over_v_sig = kNone, h_over_a = kNone, ends_h_over_v_sig = kNone, ends_h_over_a = kNone;
+      for (std::size_t i = 0; i < kParticles; ++i) {
+        INFO("C_F " << factor << ", " << threads << " threads, particle " << i);
+        const bool moving = i >= kFirst && i < kLast;
+        CHECK(rates.dv_dt[i] == (moving ? pass.rates(i).dv_dt : 0.0));
+        CHECK(rates.du_dt[i] == (moving ? pass.rates(i).du_dt : 0.0));
+        const auto sums = pass.sums(i);
+        CHECK(rates.dh_dt[i] == s.h[i] * (-std::get<2>(sums).sum / (f.omega[i] * f.rho[i])));
+        const double v_sig = std::get<3>(sums).v_sig, a = std::abs(pass.rates(i).dv_dt);
+        (moving ? h_over_v_sig : ends_h_over_v_sig) = std::min(moving ? h_over_v_sig : ends_h_over_v_sig, s.h[i] / v_sig);
+        (moving ? h_over_a : ends_h_over_a) = std::min(moving ? h_over_a : ends_h_over_a, s.h[i] / a);
+      }
+      const double courant = t.courant.courant * h_over_v_sig;
+      const double force = factor * std::sqrt(h_over_a);
+      CHECK(dt == std::min(courant, force));
+      CHECK((factor > 0.2 ? courant < force : force < courant));
+      CHECK(ends_h_over_v_sig < h_over_v_sig);
+      CHECK(ends_h_over_a < h_over_a);
+    }
+  }
 }
 
 TEST_CASE("a zero Sum is the identity of each term's merge", "[force_pass]") {

@@ -373,18 +373,39 @@ class ForcePassOf final : public ForcePass {
 
   // Per real particle: the rates (frozen particles keep their state), the
   // end hooks, and over the moving particles the time-step conditions.
+  // Block by block, and within a block one loop for the rates and one per
+  // term and hook, so that each loop is simple enough to vectorise and a
+  // condition that is off (has_limit) costs no loop. The conditions are
+  // folded particle by particle in the same order as one loop would.
   template <std::size_t... I>
   double finish(TermContext& ctx, std::index_sequence<I...>) {
     const Fluid& f = ctx.f;
+    const std::size_t n = ctx.s.size();
     const Limits limits = threads_.parallel_reduce(
-        0, ctx.s.size(), Limits{},
-        [&](std::size_t i, Limits& acc) __attribute__((always_inline)) {
-          const std::size_t k = f.real(i);
-          const bool moving = i >= ctx.first && i < ctx.last;
-          ctx.rates.dv_dt[i] = moving ? rates_[k].dv_dt : 0.0;
-          ctx.rates.du_dt[i] = moving ? rates_[k].du_dt : 0.0;
-          (std::get<I>(terms_).end(f, k, i, std::get<I>(sums_)[k], ctx), ...);
-          if (moving) (std::get<I>(terms_).limit(f, k, i, std::get<I>(sums_)[k], ctx, std::get<I>(acc)), ...);
+        0, (n + kB - 1) / kB, Limits{},
+        [&](std::size_t c, Limits& acc) __attribute__((always_inline)) {
+          const std::size_t i0 = c * kB, i1 = std::min(i0 + kB, n);
+          const std::size_t k0 = f.real(0);
+          double* __restrict dv = ctx.rates.dv_dt.data();
+          double* __restrict du = ctx.rates.du_dt.data();
+          const RateSum* __restrict rates = rates_.data() + k0;
+          if (i1 - i0 == kB) {
+            for (std::size_t b = 0; b < kB; ++b) {
+              dv[i0 + b] = rates[i0 + b].dv_dt;
+              du[i0 + b] = rates[i0 + b].du_dt;
+            }
+          } else {
+            for (std::size_t i = i0; i < i1; ++i) {
+              dv[i] = rates[i].dv_dt;
+              du[i] = rates[i].du_dt;
+            }
+          }
+          // the particles that do not move: before first and from last
+          const std::size_t m0 = std::clamp(ctx.first, i0, i1), m1 = std::clamp(ctx.last, m0, i1);
+          for (std::size_t i = i0; i < m0; ++i) dv[i] = du[i] = 0.0;
+          for (std::size_t i = m1; i < i1; ++i) dv[i] = du[i] = 0.0;
+          (end_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, i0, i1), ...);
+          (limit_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, m0, m1, std::get<I>(acc)), ...);
         },
         [](Limits a, const Limits& b) {
           (std::get<I>(a).merge(std::get<I>(b)), ...);
@@ -393,6 +414,17 @@ class ForcePassOf final : public ForcePass {
     double dt = std::numeric_limits<double>::infinity();
     ((dt = std::min(dt, std::get<I>(terms_).dt(std::get<I>(limits)))), ...);
     return dt;
+  }
+  template <class Term, class SumColumn>
+  [[gnu::always_inline]] static void end_loop(Term& term, const SumColumn& sums, TermContext& ctx, std::size_t i0,
+                                              std::size_t i1) noexcept {
+    for (std::size_t i = i0; i < i1; ++i) term.end(ctx.f, ctx.f.real(i), i, sums[ctx.f.real(i)], ctx);
+  }
+  template <class Term, class SumColumn, class Limit>
+  [[gnu::always_inline]] static void limit_loop(const Term& term, const SumColumn& sums, const TermContext& ctx,
+                                                std::size_t m0, std::size_t m1, Limit& acc) noexcept {
+    if (!term.has_limit()) return;
+    for (std::size_t i = m0; i < m1; ++i) term.limit(ctx.f, ctx.f.real(i), i, sums[ctx.f.real(i)], ctx, acc);
   }
 
   Threads threads_;

@@ -60,6 +60,7 @@ struct ForceCondition : TermBase {
     const double a = ctx.rates.dv_dt[i];
     if (factor > 0.0 && a != 0.0) acc.h_over_a = std::min(acc.h_over_a, ctx.s.h[i] / std::abs(a));
   }
+  bool has_limit() const noexcept { return factor > 0.0; }
   double dt(const Limit& acc) const noexcept {
     return factor > 0.0 ? factor * std::sqrt(acc.h_over_a) : std::numeric_limits<double>::infinity();
   }

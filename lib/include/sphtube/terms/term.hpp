@@ -15,7 +15,7 @@
 //   end(f, k, i, sum, ctx)     after the pairs, per real particle i
 //   limit(f, k, i, sum, ctx, acc), dt(acc)
 //                              its time-step condition, folded over the
-//                              moving particles
+//                              moving particles (has_limit() false: none)
 //   outputs(out)               what it leaves per real particle for the
 //                              viscosity switches (alpha_switch.hpp)
 // A term without one of them inherits TermBase's empty one. Sum::merge adds
@@ -130,6 +130,8 @@ struct TermBase {
   void end(const Fluid&, std::size_t, std::size_t, const auto&, TermContext&) noexcept {}
   void limit(const Fluid&, std::size_t, std::size_t, const auto&, const TermContext&, auto&) const noexcept {}
   double dt(const auto&) const noexcept { return std::numeric_limits<double>::infinity(); }
+  // false: limit() would change nothing this run, and the pass skips it
+  bool has_limit() const noexcept { return true; }
   void outputs(PassOutputs&) const noexcept {}
   // Per-particle arrays the term keeps (for the sort that restores x order).
   template <class Fn>
