@@ -9,11 +9,13 @@
 // options (tests/CMakeLists.txt).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "scheme/force_pass.hpp"
 #include "sphtube/kernel.hpp"
@@ -31,12 +33,14 @@ constexpr std::size_t kParticles = 300;
 // Spacing 0.01 for the first half (from x = -1) and `ratio` times that for
 // the second, each position moved by a fifth of its spacing; masses within
 // 20% of 0.01; h = eta dx (1 + 0.3 sin k); v, p, rho and cs varied so that
-// pairs approach and recede. Particle `wide` gets h = 12 eta dx, a reach
-// of 29 spacings: a partner whose reach, not the particle's, makes pairs
-// at wide offsets. At 40 or 118 it is 24 or 23 spacings beyond the ends of
-// the block of 32 from particle 64, which must look that far to find it.
+// pairs approach and recede. The particles `wide` get h = `factor` eta dx:
+// partners whose reach, not the particle's, makes pairs at wide offsets.
+// With factor 12 (a reach of 29 spacings) at 40 or 118, one is 24 or 23
+// spacings beyond the ends of the block of 32 from particle 64; with
+// factor 20 (48 spacings) at 60 and 100 they reach each other, 40 apart,
+// beyond a block's band.
 template <class Kernel>
-Fluid make_fluid(double ratio, std::size_t wide_k) {
+Fluid make_fluid(double ratio, const std::vector<std::size_t>& wides, double factor) {
   Fluid f(Kernel::kSupport);
   double x = -1.0;
   for (std::size_t k = 0; k < kParticles; ++k) {
@@ -44,8 +48,8 @@ Fluid make_fluid(double ratio, std::size_t wide_k) {
     const double kd = static_cast<double>(k);
     f.layer.x.push_back(x + 0.2 * dx * std::sin(3.7 * kd));
     f.m.push_back(0.01 * (1.0 + 0.2 * std::cos(1.3 * kd)));
-    const bool wide = k == wide_k;
-    f.h.push_back(Kernel::kEtaDefault * dx * (wide ? 12.0 : 1.0 + 0.3 * std::sin(kd)));
+    const bool wide = std::find(wides.begin(), wides.end(), k) != wides.end();
+    f.h.push_back(Kernel::kEtaDefault * dx * (wide ? factor : 1.0 + 0.3 * std::sin(kd)));
     f.inv_h.push_back(1.0 / f.h.back());
     f.v.push_back(0.3 * std::sin(0.9 * kd));
     f.rho.push_back(1.0 + 0.5 * std::cos(0.7 * kd));
@@ -110,23 +114,39 @@ bool neighbours(const Fluid& f, std::size_t i, std::size_t j) {
   return r < f.support * f.h[i] || r < f.support * f.h[j];
 }
 
+// The pass's order: the pairs up to kPairBlock apart (for d = 1, 2, ...:
+// the pair with k + d, then with k - d), then the wider ones as
+// for_each_pair finds them, particle by particle in index order.
 Expected oracle(const Fluid& f, const Terms& t, const ParticleState& s, std::size_t k, std::size_t& widest) {
   Expected e{{}, 0.0, f.cs[k]};
-  for (std::size_t d = 1; d < f.size(); ++d) {
-    if (k + d < f.size() && neighbours(f, k, k + d)) {
-      add_pair(f, t, s, k, k + d, k, e);
-      widest = std::max(widest, d);
-    }
-    if (k >= d && neighbours(f, k - d, k)) {
-      add_pair(f, t, s, k - d, k, k, e);
-      widest = std::max(widest, d);
+  const std::size_t n = f.size();
+  for (std::size_t d = 1; d <= kPairBlock; ++d) {
+    if (k + d < n && neighbours(f, k, k + d)) add_pair(f, t, s, k, k + d, k, e);
+    if (k >= d && neighbours(f, k - d, k)) add_pair(f, t, s, k - d, k, k, e);
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    const double reach = f.support * f.h[a];
+    for (std::size_t b = a + kPairBlock + 1; b < n && f.layer.x[b] - f.layer.x[a] < reach; ++b)
+      if (a == k || b == k) add_pair(f, t, s, a, b, k, e);
+    for (std::size_t b = a > kPairBlock ? a - kPairBlock : 0; b-- > 0;) {
+      const double r = f.layer.x[a] - f.layer.x[b];
+      if (r >= reach) break;
+      if (r >= f.support * f.h[b] && (a == k || b == k)) add_pair(f, t, s, b, a, k, e);
     }
   }
+  for (std::size_t j = 0; j < n; ++j)
+    if (j != k && neighbours(f, std::min(j, k), std::max(j, k)))
+      widest = std::max(widest, j > k ? j - k : k - j);
   return e;
 }
 
-void check_pass(double ratio, std::size_t wide, bool baseline, int threads) {
-  const Fluid f = make_fluid<KernelM4>(ratio, wide);
+struct Wide {
+  std::vector<std::size_t> at;
+  double factor;
+};
+
+void check_pass(double ratio, const Wide& wide, bool baseline, int threads) {
+  const Fluid f = make_fluid<KernelM4>(ratio, wide.at, wide.factor);
   ParticleState s;
   s.resize(kParticles);
   const Terms t;
@@ -138,7 +158,7 @@ void check_pass(double ratio, std::size_t wide, bool baseline, int threads) {
   for (std::size_t k = 0; k < kParticles; ++k) {
     const Expected e = oracle(f, t, s, k, widest);
     const auto sums = pass.sums(k);
-    INFO("spacing ratio " << ratio << ", wide particle " << wide << (baseline ? ", baseline" : ", best") << " blocks, " << threads
+    INFO("spacing ratio " << ratio << ", wide particle " << wide.at[0] << (baseline ? ", baseline" : ", best") << " blocks, " << threads
                           << " threads, particle " << k);
     CHECK(pass.rates(k).dv_dt == e.rates.dv_dt);
     CHECK(pass.rates(k).du_dt == e.rates.du_dt);
@@ -154,7 +174,7 @@ void check_pass(double ratio, std::size_t wide, bool baseline, int threads) {
 
 TEST_CASE("the banded pair pass gives each particle the oracle's sums to the bit", "[force_pass]") {
   for (const double ratio : {1.0, 8.0, 40.0})
-    for (const std::size_t wide : {40, 118})
+    for (const Wide& wide : {Wide{{40}, 12.0}, Wide{{118}, 12.0}, Wide{{60, 100}, 20.0}})
       for (const bool baseline : {false, true})
         for (const int threads : {1, 2}) check_pass(ratio, wide, baseline, threads);
 }
@@ -167,7 +187,7 @@ TEST_CASE("the pass's end gives the moving particles' rates, dh/dt and the condi
   // condition binding, 0.1 the force condition; the frozen end from
   // particle 120 holds the particles whose conditions would be tighter still
   // (near the wide particle and the jump).
-  const Fluid f = make_fluid<KernelM4>(8.0, 118);
+  const Fluid f = make_fluid<KernelM4>(8.0, {118}, 12.0);
   ParticleState s;
   s.resize(kParticles);
   s.h = f.h;

@@ -15,6 +15,7 @@
 #include <array>
 #include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <tuple>
@@ -149,7 +150,10 @@ class ForcePassOf final : public ForcePass {
  public:
   ForcePassOf(Threads threads, Terms... terms) : threads_(threads), terms_(std::move(terms)...) {
 #if SPHTUBE_BANDED_PAIRS_V3
-    if (__builtin_cpu_supports("x86-64-v3")) block_ = &ForcePassOf::block_v3;
+    if (__builtin_cpu_supports("x86-64-v3")) {
+      block_ = &ForcePassOf::block_v3;
+      counts_ = &ForcePassOf::counts_v3;
+    }
 #endif
   }
 
@@ -183,7 +187,10 @@ class ForcePassOf final : public ForcePass {
   Sums sums(std::size_t k) const noexcept {
     return [&]<std::size_t... I>(std::index_sequence<I...>) { return Sums{std::get<I>(sums_)[k]...}; }(Index{});
   }
-  void use_baseline_blocks() noexcept { block_ = &ForcePassOf::block_baseline; }
+  void use_baseline_blocks() noexcept {
+    block_ = &ForcePassOf::block_baseline;
+    counts_ = &ForcePassOf::counts_baseline;
+  }
 
  private:
   template <std::size_t... I>
@@ -197,22 +204,110 @@ class ForcePassOf final : public ForcePass {
       ((std::get<I>(inputs_)[k] = input_of(std::get<I>(terms_), s, i, f, k)), ...);
       ((std::get<I>(sums_)[k] = start_of(std::get<I>(terms_), f, k)), ...);
     });
-    // The largest reach (a max, exact on any number of threads); support h
-    // rises with h, so it is support times the largest h.
-    const double h_max = threads_.parallel_reduce(
-        0, n, 0.0, [&](std::size_t k, double& acc) { acc = std::max(acc, f.h[k]); },
-        [](double a, double b) { return std::max(a, b); });
-    reach_max_ = f.support * h_max;
+    wide_.assign((n + kB - 1) / kB, 0);
+    resize_extended(left_, n);
+    resize_extended(right_, n);
   }
 
-  // The pairs, block by block. Each particle gathers its own shares (no
-  // scatter: a pair at a block's edge is computed by both blocks), in an
-  // order fixed by the particle alone: for d = 1, 2, ... the pair with
-  // k + d, then the pair with k - d. So the blocks are independent, and 1,
-  // 2 or N threads give the same bits.
+  // The pairs, in two phases. First block by block, the pairs up to kB
+  // apart in index: each particle gathers its own shares (no scatter: a
+  // pair at a block's edge is computed by both blocks), in an order fixed
+  // by the particle alone (for d = 1, 2, ... the pair with k + d, then the
+  // pair with k - d), so the blocks are independent. Then, one thread, the
+  // few pairs wider than kB (a particle whose h is many times its
+  // neighbours', at a strong contact or near vacuum), found as
+  // for_each_pair finds them, by the particle whose reach covers the other,
+  // and added to both in index order. So 1, 2 or N threads give the same
+  // bits, and a particle of large h costs its own pairs, not a band that
+  // wide for all its neighbours.
   void pairs(const Fluid& f) {
     const std::size_t blocks = (f.size() + kB - 1) / kB;
+    threads_.parallel_for(0, blocks, [&](std::size_t c) { (this->*counts_)(f, c * kB); });
     threads_.parallel_for(0, blocks, [&](std::size_t c) { (this->*block_)(f, c * kB); });
+    for (std::size_t c = 0; c < blocks; ++c)
+      if (wide_[c])
+        for (std::size_t k = c * kB; k < std::min((c + 1) * kB, f.size()); ++k) wide_pairs(f, k, Index{});
+  }
+
+  // How many particles each particle of the block from k0 reaches on each
+  // side with its own reach (up to kB + 1, which stands for more than kB):
+  // the reach rises with the offset, so each count ends at the first
+  // particle beyond.
+  [[gnu::always_inline]] void count_reaches(const Fluid& f, std::size_t k0) noexcept {
+    const std::size_t n = f.size();
+    const double* x = f.layer.x.data();
+    if (k0 > kB && k0 + 2 * kB + 1 < n) {
+      // a whole block inside the arrays: offset by offset, a loop of fixed
+      // length over the block that GCC vectorises, to the first offset that
+      // no particle reaches on either side
+      const double* xk = x + k0;
+      std::array<double, kB> reach;
+      std::array<std::uint64_t, kB> left, right;
+      for (std::size_t b = 0; b < kB; ++b) {
+        reach[b] = f.support * f.h[k0 + b];
+        left[b] = right[b] = 0;
+      }
+      for (std::size_t d = 1; d <= kB + 1; ++d) {
+        const double *r = xk + d, *l = xk - d;
+        std::uint64_t inside = 0;
+        for (std::size_t b = 0; b < kB; ++b) {
+          const std::uint64_t in_r = r[b] - xk[b] < reach[b], in_l = xk[b] - l[b] < reach[b];
+          right[b] += in_r;
+          left[b] += in_l;
+          inside += in_r + in_l;
+        }
+        if (inside == 0) break;
+      }
+      for (std::size_t b = 0; b < kB; ++b) {
+        right_[k0 + b] = static_cast<unsigned char>(right[b]);
+        left_[k0 + b] = static_cast<unsigned char>(left[b]);
+      }
+      return;
+    }
+    for (std::size_t k = k0; k < std::min(k0 + kB, n); ++k) {
+      const double reach = f.support * f.h[k];
+      std::size_t r = 0, l = 0;
+      while (r <= kB && k + r + 1 < n && x[k + r + 1] - x[k] < reach) ++r;
+      while (l <= kB && k >= l + 1 && x[k] - x[k - l - 1] < reach) ++l;
+      right_[k] = static_cast<unsigned char>(r);
+      left_[k] = static_cast<unsigned char>(l);
+    }
+  }
+  [[gnu::flatten, gnu::optimize("no-tree-sink")]] void counts_baseline(const Fluid& f, std::size_t k0) {
+    count_reaches(f, k0);
+  }
+#if SPHTUBE_BANDED_PAIRS_V3
+  [[gnu::target("arch=x86-64-v3"), gnu::flatten, gnu::optimize("no-tree-sink")]] void counts_v3(const Fluid& f,
+                                                                                                 std::size_t k0) {
+    count_reaches(f, k0);
+  }
+#endif
+
+  // The pairs more than kB apart that particle k's reach finds: to its
+  // right all within its reach, to its left those within its reach and
+  // beyond the other's (which that one finds), as for_each_pair.
+  template <std::size_t... I>
+  void wide_pairs(const Fluid& f, std::size_t k, std::index_sequence<I...> seq) {
+    const std::size_t n = f.size();
+    const double* x = f.layer.x.data();
+    const double reach = f.support * f.h[k];
+    for (std::size_t j = k + kB + 1; j < n && x[j] - x[k] < reach; ++j) add_pair(f, k, j, seq);
+    for (std::size_t j = k > kB ? k - kB : 0; j-- > 0;) {  // from k - kB - 1 down
+      const double r = x[k] - x[j];
+      if (r >= reach) break;
+      if (r >= f.support * f.h[j]) add_pair(f, j, k, seq);
+    }
+  }
+  // Pair (i, j), i < j, added to both particles' rates and sums.
+  template <std::size_t... I>
+  void add_pair(const Fluid& f, std::size_t i, std::size_t j, std::index_sequence<I...> seq) {
+    const PairOut out = pair_of(f, i, j, seq);
+    rates_[i].dv_dt += -(f.m[j] * out.force.force);
+    rates_[i].du_dt += f.m[j] * out.force.heat_i;
+    rates_[j].dv_dt += f.m[i] * out.force.force;
+    rates_[j].du_dt += f.m[i] * out.force.heat_j;
+    ((std::get<I>(sums_)[i].merge(std::get<I>(out.sum_i))), ...);
+    ((std::get<I>(sums_)[j].merge(std::get<I>(out.sum_j))), ...);
   }
 
   // The pair of extended particles i < j, with the terms inlined into one
@@ -237,44 +332,36 @@ class ForcePassOf final : public ForcePass {
     (std::get<I>(acc).merge(std::get<I>(add)), ...);
   }
 
-  // The widest offset at which a particle of [k0, k1) can have a neighbour.
-  // A particle farther than the largest reach from the whole block is no
-  // neighbour of it, which bounds a window [a, e); within it no pair is
-  // wider than the window's largest reach. Exact, so that masking stands
-  // for the scan's end; a band of 0 means no pairs.
+  // The widest offset, up to kB, at which a particle of [k0, k1) has a
+  // neighbour, from the particles' counts (count_reaches): a pair is
+  // found by the reach of one of the two, so it is at most the count of a
+  // particle of the block, or of a partner up to kB beyond the block's
+  // ends whose reach takes it into the block. Exact and tight, so that
+  // masking stands for the scan's end; 0 means no pairs.
   [[gnu::always_inline]] std::size_t band_of(const Fluid& f, std::size_t k0, std::size_t k1) const noexcept {
     const std::size_t n = f.size();
-    const double* x = f.layer.x.data();
-    std::size_t a = k0, e = k1;
-    while (a > 0 && x[k0] - x[a - 1] < reach_max_) --a;
-    while (e < n && x[e] - x[k1 - 1] < reach_max_) ++e;
-    double h_w = 0.0;
-    for (std::size_t k = a; k < e; ++k) h_w = std::max(h_w, f.h[k]);
-    const double reach_w = f.support * h_w;
-    // at offset d + 1 a pair is no narrower than at d, so the first offset
-    // with none in the block ends the band
-    if (k1 - k0 == kB && k0 >= kB && k0 + 2 * kB <= n) {
-      // a whole block inside the arrays, offsets up to kB: a loop without
-      // bounds tests, which GCC vectorises (a wider band takes the loop below)
-      const double* xk = x + k0;
-      for (std::size_t d = 1; d <= kB; ++d) {
-        const double *right = xk + d, *left = xk - d;
-        std::size_t inside = 0;
-        for (std::size_t b = 0; b < kB; ++b)
-          inside += static_cast<std::size_t>(right[b] - xk[b] < reach_w) +
-                    static_cast<std::size_t>(xk[b] - left[b] < reach_w);
-        if (inside == 0) return d - 1;
-      }
-    }
     std::size_t band = 0;
-    for (std::size_t d = 1; d < n; ++d) {
-      bool any = false;
-      for (std::size_t k = k0; k < k1; ++k)
-        any |= (k + d < n && x[k + d] - x[k] < reach_w) || (k >= d && x[k] - x[k - d] < reach_w);
-      if (!any) break;
-      band = d;
+    for (std::size_t k = k0; k < k1; ++k) band = std::max<std::size_t>(band, std::max(left_[k], right_[k]));
+    // a partner j left of the block reaches up to j + right_[j]; one right
+    // of it down to j - left_[j]
+    if (k1 - k0 == kB && k0 >= kB && k1 + kB <= n) {
+      // a whole block inside the arrays: loops of fixed length, offsets
+      // counted from the block's ends
+      for (std::size_t b = 0; b < kB; ++b) {
+        const std::size_t to_block = kB - b;  // partner k0 - kB + b reaches the block past this
+        const std::size_t in = right_[k0 - kB + b];
+        band = std::max(band, in >= to_block ? std::min(in, to_block + kB - 1) : 0);
+        const std::size_t from_block = b + 1;  // partner k1 + b, likewise
+        const std::size_t in_l = left_[k1 + b];
+        band = std::max(band, in_l >= from_block ? std::min(in_l, from_block + kB - 1) : 0);
+      }
+      return std::min(band, kB);
     }
-    return band;
+    for (std::size_t j = k0 - std::min(k0, kB); j < k0; ++j)
+      if (j + right_[j] >= k0) band = std::max(band, std::min<std::size_t>(j + right_[j], k1 - 1) - j);
+    for (std::size_t j = k1; j < std::min(n, k1 + kB); ++j)
+      if (j - left_[j] < k1) band = std::max(band, j - std::max<std::size_t>(j - left_[j], k0));
+    return std::min(band, kB);
   }
 
   // One block of particles from k0: banded when it is whole and its band
@@ -285,10 +372,15 @@ class ForcePassOf final : public ForcePass {
     const std::size_t n = f.size();
     const std::size_t k1 = std::min(k0 + kB, n);
     const std::size_t band = band_of(f, k0, k1);
-    if (k1 - k0 == kB && band <= kB && k0 >= band && k1 + band <= n)
+    if (k1 - k0 == kB && k0 >= band && k1 + band <= n)
       banded_block(f, k0, band, Index{});
     else
       scalar_block(f, k0, k1, band, Index{});
+    // the particles with pairs wider than kB, for the second phase
+    bool wide = false;
+    if (band == kB)
+      for (std::size_t k = k0; k < k1; ++k) wide |= std::max(left_[k], right_[k]) > kB;
+    wide_[k0 / kB] = wide;
   }
   [[gnu::flatten, gnu::optimize("no-tree-sink")]] void block_baseline(const Fluid& f, std::size_t k0) { block(f, k0); }
 #if SPHTUBE_BANDED_PAIRS_V3
@@ -309,14 +401,8 @@ class ForcePassOf final : public ForcePass {
     for (std::size_t b = 0; b < kB; ++b) (std::get<I>(acc).put(b, std::get<I>(sums_)[k0 + b], true), ...);
     Slots slots;
     for (std::size_t d = 1; d <= band; ++d) {
-      for (std::size_t b = 0; b < kB; ++b) {
-        const std::size_t i = k0 + b, j = i + d;
-        slots.put(kB + b, pair_of(f, i, j, seq), neighbours(f, i, j), seq);
-      }
-      for (std::size_t b = 0; b < d; ++b) {
-        const std::size_t i = k0 + b - d, j = k0 + b;
-        slots.put(kB - d + b, pair_of(f, i, j, seq), neighbours(f, i, j), seq);
-      }
+      for (std::size_t b = 0; b < kB; ++b) put_pair(slots, kB + b, f, k0 + b, k0 + b + d, seq);
+      for (std::size_t b = 0; b < d; ++b) put_pair(slots, kB - d + b, f, k0 + b - d, k0 + b, seq);
       for (std::size_t b = 0; b < kB; ++b) {
         const std::size_t k = k0 + b, r = kB + b, l = kB + b - d;
         dv[b] += -(m[k + d] * slots.force[r]);
@@ -329,6 +415,18 @@ class ForcePassOf final : public ForcePass {
     for (std::size_t b = 0; b < kB; ++b) {
       rates_[k0 + b] = RateSum{dv[b], du[b]};
       ((std::get<I>(sums_)[k0 + b] = std::get<I>(acc).get(b)), ...);
+    }
+  }
+  template <std::size_t... I>
+  [[gnu::always_inline]] void put_pair(Slots& slots, std::size_t slot, const Fluid& f, std::size_t i, std::size_t j,
+                                       std::index_sequence<I...> seq) const noexcept {
+    const bool in = neighbours(f, i, j);
+    if constexpr ((Terms::kVectorPair && ...)) {
+      slots.put(slot, pair_of(f, i, j, seq), in, seq);
+    } else {
+      PairOut out;
+      if (in) out = pair_of(f, i, j, seq);
+      slots.put(slot, out, in, seq);
     }
   }
   // Lane b of a block's sum merges the right pair's share, then the left's.
@@ -432,8 +530,10 @@ class ForcePassOf final : public ForcePass {
   std::tuple<Column<typename Terms::Input>...> inputs_;
   std::tuple<Column<typename Terms::Sum>...> sums_;
   std::vector<RateSum> rates_;
-  double reach_max_ = 0.0;  // support times the largest h of the extended particles
+  std::vector<unsigned char> wide_;  // per block: a particle with pairs wider than kB
+  std::vector<unsigned char> left_, right_;  // per extended particle: count_reaches
   void (ForcePassOf::*block_)(const Fluid&, std::size_t) = &ForcePassOf::block_baseline;
+  void (ForcePassOf::*counts_)(const Fluid&, std::size_t) = &ForcePassOf::counts_baseline;
 };
 
 }  // namespace sphtube

@@ -27,6 +27,9 @@ namespace sphtube {
 template <class Star, class Reconstruction, bool kAdaptive>
 struct GodunovForce : TermBase {
   static constexpr bool kAdaptiveH = kAdaptive;
+  // The star state is iterated (or branches per wave): a pair is worth
+  // computing only for neighbours (force_pass.hpp).
+  static constexpr bool kVectorPair = false;
   Star star;  // ExactStar or HllcStar
 
   struct Input {
