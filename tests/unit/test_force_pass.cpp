@@ -30,26 +30,38 @@ namespace {
 
 constexpr std::size_t kParticles = 300;
 
-// Spacing 0.01 for the first half (from x = -1) and `ratio` times that for
-// the second, each position moved by a fifth of its spacing; masses within
-// 20% of 0.01; h = eta dx (1 + 0.3 sin k); v, p, rho and cs varied so that
-// pairs approach and recede. The particles `wide` get h = `factor` eta dx:
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+// What a fluid of the test has (make_fluid).
+struct Case {
+  double ratio;                   // the spacing of the second half over the first's
+  std::vector<std::size_t> wide;  // particles of h = factor eta dx
+  double factor;
+  std::size_t n = kParticles;
+  std::size_t nan_h = kNone;  // a particle whose h is NaN
+};
+
+// n particles, spacing 0.01 for the first half (from x = -1) and `ratio`
+// times that for the second, each position moved by a fifth of its
+// spacing; masses within 20% of 0.01; h = eta dx (1 + 0.3 sin k); v, p,
+// rho and cs varied so that pairs approach and recede. The wide particles:
 // partners whose reach, not the particle's, makes pairs at wide offsets.
 // With factor 12 (a reach of 29 spacings) at 40 or 118, one is 24 or 23
 // spacings beyond the ends of the block of 32 from particle 64; with
 // factor 20 (48 spacings) at 60 and 100 they reach each other, 40 apart,
 // beyond a block's band.
 template <class Kernel>
-Fluid make_fluid(double ratio, const std::vector<std::size_t>& wides, double factor) {
+Fluid make_fluid(const Case& c) {
   Fluid f(Kernel::kSupport);
   double x = -1.0;
-  for (std::size_t k = 0; k < kParticles; ++k) {
-    const double dx = k < kParticles / 2 ? 0.01 : 0.01 * ratio;
+  for (std::size_t k = 0; k < c.n; ++k) {
+    const double dx = k < c.n / 2 ? 0.01 : 0.01 * c.ratio;
     const double kd = static_cast<double>(k);
     f.layer.x.push_back(x + 0.2 * dx * std::sin(3.7 * kd));
     f.m.push_back(0.01 * (1.0 + 0.2 * std::cos(1.3 * kd)));
-    const bool wide = std::find(wides.begin(), wides.end(), k) != wides.end();
-    f.h.push_back(Kernel::kEtaDefault * dx * (wide ? factor : 1.0 + 0.3 * std::sin(kd)));
+    const bool wide = std::find(c.wide.begin(), c.wide.end(), k) != c.wide.end();
+    f.h.push_back(k == c.nan_h ? std::numeric_limits<double>::quiet_NaN()
+                               : Kernel::kEtaDefault * dx * (wide ? c.factor : 1.0 + 0.3 * std::sin(kd)));
     f.inv_h.push_back(1.0 / f.h.back());
     f.v.push_back(0.3 * std::sin(0.9 * kd));
     f.rho.push_back(1.0 + 0.5 * std::cos(0.7 * kd));
@@ -60,7 +72,7 @@ Fluid make_fluid(double ratio, const std::vector<std::size_t>& wides, double fac
     x += dx;
   }
   f.layer.first_real = 0;
-  f.layer.n_real = kParticles;
+  f.layer.n_real = c.n;
   return f;
 }
 
@@ -114,69 +126,94 @@ bool neighbours(const Fluid& f, std::size_t i, std::size_t j) {
   return r < f.support * f.h[i] || r < f.support * f.h[j];
 }
 
-// The pass's order: the pairs up to kPairBlock apart (for d = 1, 2, ...:
-// the pair with k + d, then with k - d), then the wider ones as
-// for_each_pair finds them, particle by particle in index order.
-Expected oracle(const Fluid& f, const Terms& t, const ParticleState& s, std::size_t k, std::size_t& widest) {
-  Expected e{{}, 0.0, f.cs[k]};
+// Every particle's sums in the pass's order, from the definition of a pair
+// (neighbours(): x_j - x_i below either reach): first the pairs up to
+// kPairBlock apart, each particle for d = 1, 2, ... the pair with k + d,
+// then with k - d; then the wider pairs, each added to both particles
+// when the particle that finds it comes in index order, a particle
+// finding first those to its right that its reach covers, then those to
+// its left that its reach covers and theirs does not.
+std::vector<Expected> oracle(const Fluid& f, const Terms& t, const ParticleState& s, std::size_t& widest) {
   const std::size_t n = f.size();
-  for (std::size_t d = 1; d <= kPairBlock; ++d) {
-    if (k + d < n && neighbours(f, k, k + d)) add_pair(f, t, s, k, k + d, k, e);
-    if (k >= d && neighbours(f, k - d, k)) add_pair(f, t, s, k - d, k, k, e);
-  }
-  for (std::size_t a = 0; a < n; ++a) {
-    const double reach = f.support * f.h[a];
-    for (std::size_t b = a + kPairBlock + 1; b < n && f.layer.x[b] - f.layer.x[a] < reach; ++b)
-      if (a == k || b == k) add_pair(f, t, s, a, b, k, e);
-    for (std::size_t b = a > kPairBlock ? a - kPairBlock : 0; b-- > 0;) {
-      const double r = f.layer.x[a] - f.layer.x[b];
-      if (r >= reach) break;
-      if (r >= f.support * f.h[b] && (a == k || b == k)) add_pair(f, t, s, b, a, k, e);
+  std::vector<Expected> e(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    e[k] = Expected{{}, 0.0, f.cs[k]};
+    for (std::size_t d = 1; d <= kPairBlock; ++d) {
+      if (k + d < n && neighbours(f, k, k + d)) add_pair(f, t, s, k, k + d, k, e[k]);
+      if (k >= d && neighbours(f, k - d, k)) add_pair(f, t, s, k - d, k, k, e[k]);
     }
   }
-  for (std::size_t j = 0; j < n; ++j)
-    if (j != k && neighbours(f, std::min(j, k), std::max(j, k)))
-      widest = std::max(widest, j > k ? j - k : k - j);
+  const auto covers = [&](std::size_t a, std::size_t b) {  // a's reach covers b
+    return std::abs(f.layer.x[b] - f.layer.x[a]) < f.support * f.h[a];
+  };
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + kPairBlock + 1; b < n; ++b)
+      if (covers(a, b)) {
+        add_pair(f, t, s, a, b, a, e[a]);
+        add_pair(f, t, s, a, b, b, e[b]);
+      }
+    for (std::size_t b = a > kPairBlock ? a - kPairBlock : 0; b-- > 0;)
+      if (covers(a, b) && !covers(b, a)) {
+        add_pair(f, t, s, b, a, a, e[a]);
+        add_pair(f, t, s, b, a, b, e[b]);
+      }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (neighbours(f, i, j)) widest = std::max(widest, j - i);
   return e;
 }
 
-struct Wide {
-  std::vector<std::size_t> at;
-  double factor;
-};
+// The same double, or both NaN (whose payloads the vector and the scalar
+// code need not agree on).
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
-void check_pass(double ratio, const Wide& wide, bool baseline, int threads) {
-  const Fluid f = make_fluid<KernelM4>(ratio, wide.at, wide.factor);
+void check_pass(const Case& c, bool baseline, int threads) {
+  const Fluid f = make_fluid<KernelM4>(c);
   ParticleState s;
-  s.resize(kParticles);
+  s.resize(c.n);
   const Terms t;
   Pass pass = make_pass(threads, t);
   if (baseline) pass.use_baseline_blocks();
   pass.prepare(s, f);
   pass.pairs_only(f);
   std::size_t widest = 0;
-  for (std::size_t k = 0; k < kParticles; ++k) {
-    const Expected e = oracle(f, t, s, k, widest);
+  const std::vector<Expected> expected = oracle(f, t, s, widest);
+  std::size_t nan = 0;
+  for (std::size_t k = 0; k < c.n; ++k) {
+    const Expected& e = expected[k];
     const auto sums = pass.sums(k);
-    INFO("spacing ratio " << ratio << ", wide particle " << wide.at[0] << (baseline ? ", baseline" : ", best") << " blocks, " << threads
-                          << " threads, particle " << k);
-    CHECK(pass.rates(k).dv_dt == e.rates.dv_dt);
-    CHECK(pass.rates(k).du_dt == e.rates.du_dt);
-    CHECK(std::get<2>(sums).sum == e.div_sum);
-    CHECK(std::get<3>(sums).v_sig == e.v_sig);
+    INFO("n " << c.n << ", spacing ratio " << c.ratio << ", wide particle " << c.wide.at(0) << ", NaN h at "
+              << c.nan_h << (baseline ? ", baseline" : ", best") << " blocks, " << threads << " threads, particle "
+              << k);
+    CHECK(same(pass.rates(k).dv_dt, e.rates.dv_dt));
+    CHECK(same(pass.rates(k).du_dt, e.rates.du_dt));
+    CHECK(same(std::get<2>(sums).sum, e.div_sum));
+    CHECK(same(std::get<3>(sums).v_sig, e.v_sig));
+    nan += std::isnan(e.rates.dv_dt);
   }
+  if (c.n < kParticles) return;
   // The fluid has what the test is for: bands of tens of offsets near the
-  // jump and the wide particle (beyond a block's 32 at the larger ratio).
-  CHECK(widest > (ratio > 20.0 ? kPairBlock : 10));
+  // jump and the wide particle (beyond a block's 32 at the larger ratio),
+  // and NaN only where an h is NaN.
+  CHECK(widest > (c.ratio > 20.0 || c.factor > 15.0 ? kPairBlock : 10));
+  CHECK((nan > 0) == (c.nan_h != kNone));
 }
 
 }  // namespace
 
 TEST_CASE("the banded pair pass gives each particle the oracle's sums to the bit", "[force_pass]") {
+  std::vector<Case> cases;
   for (const double ratio : {1.0, 8.0, 40.0})
-    for (const Wide& wide : {Wide{{40}, 12.0}, Wide{{118}, 12.0}, Wide{{60, 100}, 20.0}})
-      for (const bool baseline : {false, true})
-        for (const int threads : {1, 2}) check_pass(ratio, wide, baseline, threads);
+    for (const Case& c : {Case{ratio, {40}, 12.0}, Case{ratio, {118}, 12.0}, Case{ratio, {60, 100}, 20.0}})
+      cases.push_back(c);
+  // a NaN h 40 from a particle whose reach covers it, and fewer particles
+  // than a few blocks
+  cases.push_back(Case{8.0, {100}, 20.0, kParticles, 60});
+  for (const std::size_t n : {1, 2, 31, 33, 65}) cases.push_back(Case{8.0, {n / 2}, 12.0, n});
+  for (const Case& c : cases)
+    for (const bool baseline : {false, true})
+      for (const int threads : {1, 2}) check_pass(c, baseline, threads);
 }
 
 TEST_CASE("the pass's end gives the moving particles' rates, dh/dt and the conditions' step", "[force_pass]") {
@@ -187,7 +224,7 @@ TEST_CASE("the pass's end gives the moving particles' rates, dh/dt and the condi
   // condition binding, 0.1 the force condition; the frozen end from
   // particle 120 holds the particles whose conditions would be tighter still
   // (near the wide particle and the jump).
-  const Fluid f = make_fluid<KernelM4>(8.0, {118}, 12.0);
+  const Fluid f = make_fluid<KernelM4>(Case{8.0, {118}, 12.0});
   ParticleState s;
   s.resize(kParticles);
   s.h = f.h;

@@ -97,7 +97,9 @@ struct SumLanes {
   static constexpr std::size_t kWords = std::is_empty_v<S> ? 0 : sizeof(S) / sizeof(double);
   using Words = std::array<double, kWords>;
   static_assert(std::is_empty_v<S> || (std::is_trivially_copyable_v<S> && sizeof(S) == kWords * sizeof(double)));
-  static_assert(std::is_empty_v<S> || std::bit_cast<Words>(S{}) == Words{}, "Sum{} must be all zeros");
+  static_assert(std::is_empty_v<S> ||
+                    std::bit_cast<std::array<std::uint64_t, kWords>>(S{}) == std::array<std::uint64_t, kWords>{},
+                "Sum{} must be all +0.0");
   std::array<std::array<double, kLanes>, kWords> word;
 
   [[gnu::always_inline]] void put(std::size_t lane, const S& sum, bool keep) noexcept {
@@ -291,11 +293,13 @@ class ForcePassOf final : public ForcePass {
     const std::size_t n = f.size();
     const double* x = f.layer.x.data();
     const double reach = f.support * f.h[k];
+    // (the tests written as neighbours() writes them, so that a NaN h
+    // makes the same pairs here as in the blocks)
     for (std::size_t j = k + kB + 1; j < n && x[j] - x[k] < reach; ++j) add_pair(f, k, j, seq);
     for (std::size_t j = k > kB ? k - kB : 0; j-- > 0;) {  // from k - kB - 1 down
       const double r = x[k] - x[j];
-      if (r >= reach) break;
-      if (r >= f.support * f.h[j]) add_pair(f, j, k, seq);
+      if (!(r < reach)) break;
+      if (!(r < f.support * f.h[j])) add_pair(f, j, k, seq);
     }
   }
   // Pair (i, j), i < j, added to both particles' rates and sums.
@@ -387,11 +391,13 @@ class ForcePassOf final : public ForcePass {
   [[gnu::target("arch=x86-64-v3"), gnu::flatten, gnu::optimize("no-tree-sink")]] void block_v3(const Fluid& f, std::size_t k0) { block(f, k0); }
 #endif
 
-  // The loops over the block have a fixed trip count and no branch (the
-  // pairs of non-neighbours zeroed, not skipped), so that GCC vectorises
-  // them (-fopt-info-vec). A zero share changes no sum: a sum of these
-  // shares, started at +0.0, is never -0.0, and a v_sig max started at
-  // cs >= 0 is not moved by 0.
+  // The loops over the block's 32 pairs and 32 particles have a fixed trip
+  // count and no branch (the pairs of non-neighbours zeroed, not skipped),
+  // so that GCC vectorises them (-fopt-info-vec); the d pairs at the
+  // block's left edge, which the block before computes too, are a short
+  // loop of their own. A zero share changes no sum: times a partner's
+  // (finite) mass it is +-0.0, a sum of these shares started at +0.0 is
+  // never -0.0, and a v_sig max started at cs >= 0 is not moved by 0.
   template <std::size_t... I>
   [[gnu::always_inline]] void banded_block(const Fluid& f, std::size_t k0, std::size_t band,
                                            std::index_sequence<I...> seq) {

@@ -113,9 +113,11 @@ struct TermBase {
   // the scheme then puts in Fluid::p (and its grad-h term in p_grad_h)
   // instead of the pressure of the equation of state.
   static constexpr bool kSmoothedPressure = false;
-  // true: pair() is plain arithmetic (selects, no loop), which the banded
-  // pair pass evaluates for every pair of a band, neighbours or not, so that
-  // the loop vectorises; false: only for neighbours.
+  // true: pair() is cheap enough to evaluate for every pair of a band,
+  // neighbours or not (results of non-neighbours are discarded), which the
+  // banded pair pass does so that its loop can vectorise (it does when
+  // pair() is arithmetic and selects); false (an iteration, as a star
+  // state's): only for neighbours.
   static constexpr bool kVectorPair = true;
   struct Input {};
   struct Sum {
