@@ -152,10 +152,7 @@ class ForcePassOf final : public ForcePass {
  public:
   ForcePassOf(Threads threads, Terms... terms) : threads_(threads), terms_(std::move(terms)...) {
 #if SPHTUBE_BANDED_PAIRS_V3
-    if (__builtin_cpu_supports("x86-64-v3")) {
-      block_ = &ForcePassOf::block_v3;
-      counts_ = &ForcePassOf::counts_v3;
-    }
+    v3_ = __builtin_cpu_supports("x86-64-v3");
 #endif
   }
 
@@ -190,8 +187,7 @@ class ForcePassOf final : public ForcePass {
     return [&]<std::size_t... I>(std::index_sequence<I...>) { return Sums{std::get<I>(sums_)[k]...}; }(Index{});
   }
   void use_baseline_blocks() noexcept {
-    block_ = &ForcePassOf::block_baseline;
-    counts_ = &ForcePassOf::counts_baseline;
+    v3_ = false;
   }
 
  private:
@@ -224,8 +220,20 @@ class ForcePassOf final : public ForcePass {
   // wide for all its neighbours.
   void pairs(const Fluid& f) {
     const std::size_t blocks = (f.size() + kB - 1) / kB;
-    threads_.parallel_for(0, blocks, [&](std::size_t c) { (this->*counts_)(f, c * kB); });
-    threads_.parallel_for(0, blocks, [&](std::size_t c) { (this->*block_)(f, c * kB); });
+    // (a flag and direct calls: a pointer to member for this broke the
+    // ASan and UBSan build, every call through it a bad access)
+    threads_.parallel_for(0, blocks, [&](std::size_t c) {
+#if SPHTUBE_BANDED_PAIRS_V3
+      if (v3_) return counts_v3(f, c * kB);
+#endif
+      counts_baseline(f, c * kB);
+    });
+    threads_.parallel_for(0, blocks, [&](std::size_t c) {
+#if SPHTUBE_BANDED_PAIRS_V3
+      if (v3_) return block_v3(f, c * kB);
+#endif
+      block_baseline(f, c * kB);
+    });
     for (std::size_t c = 0; c < blocks; ++c)
       if (wide_[c])
         for (std::size_t k = c * kB; k < std::min((c + 1) * kB, f.size()); ++k) wide_pairs(f, k, Index{});
@@ -538,8 +546,7 @@ class ForcePassOf final : public ForcePass {
   std::vector<RateSum> rates_;
   std::vector<unsigned char> wide_;  // per block: a particle with pairs wider than kB
   std::vector<unsigned char> left_, right_;  // per extended particle: count_reaches
-  void (ForcePassOf::*block_)(const Fluid&, std::size_t) = &ForcePassOf::block_baseline;
-  void (ForcePassOf::*counts_)(const Fluid&, std::size_t) = &ForcePassOf::counts_baseline;
+  bool v3_ = false;  // the x86-64-v3 versions of the blocks
 };
 
 }  // namespace sphtube
