@@ -176,7 +176,9 @@ void check_pass(const Case& c, bool baseline, int threads) {
   Pass pass = make_pass(threads, t);
   if (baseline) pass.use_baseline_blocks();
   pass.prepare(s, f);
-  pass.pairs_only(f);
+  Rates rates;
+  rates.resize(c.n);
+  pass.pairs_only(f, rates);
   std::size_t widest = 0;
   const std::vector<Expected> expected = oracle(f, t, s, widest);
   std::size_t nan = 0;
@@ -235,6 +237,11 @@ TEST_CASE("the pass's end gives the moving particles' rates, dh/dt and the condi
     t.force_condition.factor = factor;
     for (const int threads : {1, 2}) {
       Pass pass = make_pass(threads, t);
+      // the pairs' rates alone, then the whole pass afresh
+      Rates pairs;
+      pairs.resize(kParticles);
+      pass.prepare(s, f);
+      pass.pairs_only(f, pairs);
       pass.prepare(s, f);
       constexpr std::size_t kFirst = 7, kLast = 120;
       TermContext ctx{s, rates, f, kFirst, kLast};
@@ -244,11 +251,14 @@ TEST_CASE("the pass's end gives the moving particles' rates, dh/dt and the condi
       for (std::size_t i = 0; i < kParticles; ++i) {
         INFO("C_F " << factor << ", " << threads << " threads, particle " << i);
         const bool moving = i >= kFirst && i < kLast;
-        CHECK(rates.dv_dt[i] == (moving ? pass.rates(i).dv_dt : 0.0));
-        CHECK(rates.du_dt[i] == (moving ? pass.rates(i).du_dt : 0.0));
+        CHECK(rates.dv_dt[i] == (moving ? pairs.dv_dt[i] : 0.0));
+        CHECK(rates.du_dt[i] == (moving ? pairs.du_dt[i] : 0.0));
+        // what the reaction of the ends reads
+        CHECK(pass.dv_dt(i) == pairs.dv_dt[i]);
+        CHECK(pass.rates(i).du_dt == pairs.du_dt[i]);
         const auto sums = pass.sums(i);
         CHECK(rates.dh_dt[i] == s.h[i] * (-std::get<2>(sums).sum / (f.omega[i] * f.rho[i])));
-        const double v_sig = std::get<3>(sums).v_sig, a = std::abs(pass.rates(i).dv_dt);
+        const double v_sig = std::get<3>(sums).v_sig, a = std::abs(pairs.dv_dt[i]);
         (moving ? h_over_v_sig : ends_h_over_v_sig) = std::min(moving ? h_over_v_sig : ends_h_over_v_sig, s.h[i] / v_sig);
         (moving ? h_over_a : ends_h_over_a) = std::min(moving ? h_over_a : ends_h_over_a, s.h[i] / a);
       }

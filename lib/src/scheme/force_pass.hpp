@@ -47,11 +47,13 @@ class ForcePass {
   virtual void init(ParticleState& s) = 0;
   // Each term's inputs and started sums, for every extended particle.
   virtual void prepare(const ParticleState& s, const Fluid& f) = 0;
-  // The pairs; then, per real particle, dv_dt and du_dt into ctx.rates
-  // (0 for particles that do not move), the terms' end hooks and their
-  // time-step conditions. Returns the step the conditions allow.
+  // The pairs, each real particle's dv_dt and du_dt written into
+  // ctx.rates (0 for particles that do not move); then the terms' end
+  // hooks and their time-step conditions. Returns the step the conditions
+  // allow.
   virtual double run(TermContext& ctx) = 0;
-  // dv/dt of extended particle k, for the reaction of walls and frozen ends.
+  // dv/dt of extended particle k, a ghost or a particle that does not
+  // move, for the reaction of walls and frozen ends.
   virtual double dv_dt(std::size_t k) const = 0;
   virtual void for_each_array(const std::function<void(std::vector<double>&)>& fn) = 0;
   // What the last pass left for the viscosity switches.
@@ -163,11 +165,11 @@ class ForcePassOf final : public ForcePass {
   void prepare(const ParticleState& s, const Fluid& f) override { prepare(s, f, Index{}); }
 
   double run(TermContext& ctx) override {
-    pairs(ctx.f);
+    pairs(ctx.f, ctx.rates);
     return finish(ctx, Index{});
   }
 
-  double dv_dt(std::size_t k) const override { return rates_[k].dv_dt; }
+  double dv_dt(std::size_t k) const override { return rates(k).dv_dt; }
 
   void for_each_array(const std::function<void(std::vector<double>&)>& fn) override {
     std::apply([&](auto&... term) { (term.for_each_array(fn), ...); }, terms_);
@@ -179,10 +181,17 @@ class ForcePassOf final : public ForcePass {
   }
   bool smoothed_pressure() const override { return (Terms::kSmoothedPressure || ...); }
 
-  // For the tests: the pairs alone (after prepare), what they left extended
-  // particle k, and the baseline blocks instead of the x86-64-v3 ones.
-  void pairs_only(const Fluid& f) { pairs(f); }
-  const RateSum& rates(std::size_t k) const noexcept { return rates_[k]; }
+  // For the tests: the pairs alone (after prepare), into `rates` for the
+  // real particles; what the pairs gave extended particle k (until the
+  // next prepare), and the baseline blocks instead of the x86-64-v3 ones.
+  void pairs_only(const Fluid& f, Rates& rates) { pairs(f, rates); }
+  RateSum rates(std::size_t k) const noexcept {
+    if (k < first_real_ || k >= end_real_) return edge_[edge_index(k)];
+    const std::size_t i = k - first_real_, last = end_real_ - first_real_ - frozen_right_;
+    if (i < frozen_left_) return frozen_[i];
+    if (i >= last) return frozen_[frozen_left_ + i - last];
+    return RateSum{dv_[i], du_[i]};
+  }
   Sums sums(std::size_t k) const noexcept {
     return [&]<std::size_t... I>(std::index_sequence<I...>) { return Sums{std::get<I>(sums_)[k]...}; }(Index{});
   }
@@ -194,7 +203,10 @@ class ForcePassOf final : public ForcePass {
   template <std::size_t... I>
   void prepare(const ParticleState& s, const Fluid& f, std::index_sequence<I...>) {
     const std::size_t n = f.size();
-    resize_extended(rates_, n);  // not assign(n, ...), which reallocates whenever n grows
+    first_real_ = f.layer.first_real;
+    end_real_ = f.real(s.size());
+    edge_.resize(n - (end_real_ - first_real_));
+    frozen_left_ = frozen_right_ = 0;  // none yet (finish())
     (std::get<I>(inputs_).resize(n), ...);
     (std::get<I>(sums_).resize(n), ...);
     threads_.parallel_for(0, n, [&](std::size_t k) __attribute__((always_inline)) {
@@ -218,7 +230,9 @@ class ForcePassOf final : public ForcePass {
   // and added to both in index order. So 1, 2 or N threads give the same
   // bits, and a particle of large h costs its own pairs, not a band that
   // wide for all its neighbours.
-  void pairs(const Fluid& f) {
+  void pairs(const Fluid& f, Rates& rates) {
+    dv_ = rates.dv_dt.data();
+    du_ = rates.du_dt.data();
     const std::size_t blocks = (f.size() + kB - 1) / kB;
     // (a flag and direct calls: a pointer to member for this broke the
     // ASan and UBSan build, every call through it a bad access)
@@ -314,12 +328,30 @@ class ForcePassOf final : public ForcePass {
   template <std::size_t... I>
   void add_pair(const Fluid& f, std::size_t i, std::size_t j, std::index_sequence<I...> seq) {
     const PairOut out = pair_of(f, i, j, seq);
-    rates_[i].dv_dt += -(f.m[j] * out.force.force);
-    rates_[i].du_dt += f.m[j] * out.force.heat_i;
-    rates_[j].dv_dt += f.m[i] * out.force.force;
-    rates_[j].du_dt += f.m[i] * out.force.heat_j;
+    add_rates(i, -(f.m[j] * out.force.force), f.m[j] * out.force.heat_i);
+    add_rates(j, f.m[i] * out.force.force, f.m[i] * out.force.heat_j);
     ((std::get<I>(sums_)[i].merge(std::get<I>(out.sum_i))), ...);
     ((std::get<I>(sums_)[j].merge(std::get<I>(out.sum_j))), ...);
+  }
+
+  // Where extended particle k's rates go: a real particle's into the
+  // scheme's rates, a ghost's into edge_ (the left ghosts, then the right).
+  std::size_t edge_index(std::size_t k) const noexcept { return k < first_real_ ? k : k - (end_real_ - first_real_); }
+  [[gnu::always_inline]] void store_rates(std::size_t k, double dv, double du) noexcept {
+    if (k >= first_real_ && k < end_real_) {
+      dv_[k - first_real_] = dv;
+      du_[k - first_real_] = du;
+    } else {
+      edge_[edge_index(k)] = RateSum{dv, du};
+    }
+  }
+  void add_rates(std::size_t k, double dv, double du) noexcept {
+    if (k >= first_real_ && k < end_real_) {
+      dv_[k - first_real_] += dv;
+      du_[k - first_real_] += du;
+    } else {
+      edge_[edge_index(k)].merge(RateSum{dv, du});
+    }
   }
 
   // The pair of extended particles i < j, with the terms inlined into one
@@ -426,10 +458,17 @@ class ForcePassOf final : public ForcePass {
         (merge_lane(std::get<I>(acc), b, std::get<I>(slots.sum_i), r, std::get<I>(slots.sum_j), l), ...);
       }
     }
-    for (std::size_t b = 0; b < kB; ++b) {
-      rates_[k0 + b] = RateSum{dv[b], du[b]};
-      ((std::get<I>(sums_)[k0 + b] = std::get<I>(acc).get(b)), ...);
+    if (k0 >= first_real_ && k0 + kB <= end_real_) {
+      double* __restrict dv_out = dv_ + (k0 - first_real_);
+      double* __restrict du_out = du_ + (k0 - first_real_);
+      for (std::size_t b = 0; b < kB; ++b) {
+        dv_out[b] = dv[b];
+        du_out[b] = du[b];
+      }
+    } else {
+      for (std::size_t b = 0; b < kB; ++b) store_rates(k0 + b, dv[b], du[b]);
     }
+    for (std::size_t b = 0; b < kB; ++b) ((std::get<I>(sums_)[k0 + b] = std::get<I>(acc).get(b)), ...);
   }
   template <std::size_t... I>
   [[gnu::always_inline]] void put_pair(Slots& slots, std::size_t slot, const Fluid& f, std::size_t i, std::size_t j,
@@ -478,44 +517,37 @@ class ForcePassOf final : public ForcePass {
           merge(acc, out.sum_j, seq);
         }
       }
-      rates_[k] = rate;
+      store_rates(k, rate.dv_dt, rate.du_dt);
       ((std::get<I>(sums_)[k] = std::get<I>(acc)), ...);
     }
   }
 
-  // Per real particle: the rates (frozen particles keep their state), the
-  // end hooks, and over the moving particles the time-step conditions.
-  // Block by block, and within a block one loop for the rates and one per
-  // term and hook, so that each loop is simple enough to vectorise and a
-  // condition that is off (has_limit) costs no loop. The conditions are
-  // folded particle by particle in the same order as one loop would.
+  // Per real particle: the frozen particles' rates kept for dv_dt() and
+  // zeroed (they keep their state), the end hooks, and over the moving
+  // particles the time-step conditions. Block by block, and within a block
+  // one loop per term and hook, so that each loop is simple enough to
+  // vectorise and a condition that is off (has_limit) costs no loop. The
+  // conditions are folded particle by particle in the same order as one
+  // loop would.
   template <std::size_t... I>
   double finish(TermContext& ctx, std::index_sequence<I...>) {
-    const Fluid& f = ctx.f;
     const std::size_t n = ctx.s.size();
+    double* dv = ctx.rates.dv_dt.data();
+    double* du = ctx.rates.du_dt.data();
+    frozen_left_ = ctx.first;
+    frozen_right_ = n - ctx.last;
+    frozen_.resize(frozen_left_ + frozen_right_);
+    for (std::size_t i = 0; i < ctx.first; ++i) frozen_[i] = RateSum{dv[i], du[i]};
+    for (std::size_t i = ctx.last; i < n; ++i) frozen_[ctx.first + i - ctx.last] = RateSum{dv[i], du[i]};
+    std::fill(dv, dv + ctx.first, 0.0);
+    std::fill(du, du + ctx.first, 0.0);
+    std::fill(dv + ctx.last, dv + n, 0.0);
+    std::fill(du + ctx.last, du + n, 0.0);
     const Limits limits = threads_.parallel_reduce(
         0, (n + kB - 1) / kB, Limits{},
         [&](std::size_t c, Limits& acc) __attribute__((always_inline)) {
           const std::size_t i0 = c * kB, i1 = std::min(i0 + kB, n);
-          const std::size_t k0 = f.real(0);
-          double* __restrict dv = ctx.rates.dv_dt.data();
-          double* __restrict du = ctx.rates.du_dt.data();
-          const RateSum* __restrict rates = rates_.data() + k0;
-          if (i1 - i0 == kB) {
-            for (std::size_t b = 0; b < kB; ++b) {
-              dv[i0 + b] = rates[i0 + b].dv_dt;
-              du[i0 + b] = rates[i0 + b].du_dt;
-            }
-          } else {
-            for (std::size_t i = i0; i < i1; ++i) {
-              dv[i] = rates[i].dv_dt;
-              du[i] = rates[i].du_dt;
-            }
-          }
-          // the particles that do not move: before first and from last
           const std::size_t m0 = std::clamp(ctx.first, i0, i1), m1 = std::clamp(ctx.last, m0, i1);
-          for (std::size_t i = i0; i < m0; ++i) dv[i] = du[i] = 0.0;
-          for (std::size_t i = m1; i < i1; ++i) dv[i] = du[i] = 0.0;
           (end_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, i0, i1), ...);
           (limit_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, m0, m1, std::get<I>(acc)), ...);
         },
@@ -543,7 +575,15 @@ class ForcePassOf final : public ForcePass {
   std::tuple<Terms...> terms_;
   std::tuple<Column<typename Terms::Input>...> inputs_;
   std::tuple<Column<typename Terms::Sum>...> sums_;
-  std::vector<RateSum> rates_;
+  // The pairs' rates: the real particles' go straight into the scheme's
+  // (dv_, du_: ctx.rates of the run), the ghosts' into edge_; finish()
+  // keeps the frozen particles' in frozen_ (the left end's, then the
+  // right's) before it zeroes them.
+  double *dv_ = nullptr, *du_ = nullptr;
+  std::size_t first_real_ = 0, end_real_ = 0;
+  std::vector<RateSum> edge_;
+  std::vector<RateSum> frozen_;
+  std::size_t frozen_left_ = 0, frozen_right_ = 0;
   std::vector<unsigned char> wide_;  // per block: a particle with pairs wider than kB
   std::vector<unsigned char> left_, right_;  // per extended particle: count_reaches
   bool v3_ = false;  // the x86-64-v3 versions of the blocks
