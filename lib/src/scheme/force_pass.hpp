@@ -545,11 +545,11 @@ class ForcePassOf final : public ForcePass {
     std::fill(du + ctx.last, du + n, 0.0);
     const Limits limits = threads_.parallel_reduce(
         0, (n + kB - 1) / kB, Limits{},
-        [&](std::size_t c, Limits& acc) __attribute__((always_inline)) {
-          const std::size_t i0 = c * kB, i1 = std::min(i0 + kB, n);
-          const std::size_t m0 = std::clamp(ctx.first, i0, i1), m1 = std::clamp(ctx.last, m0, i1);
-          (end_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, i0, i1), ...);
-          (limit_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, m0, m1, std::get<I>(acc)), ...);
+        [&](std::size_t c, Limits& acc) {
+#if SPHTUBE_BANDED_PAIRS_V3
+          if (v3_) return finish_v3(ctx, c * kB, acc);
+#endif
+          finish_baseline(ctx, c * kB, acc);
         },
         [](Limits a, const Limits& b) {
           (std::get<I>(a).merge(std::get<I>(b)), ...);
@@ -559,6 +559,24 @@ class ForcePassOf final : public ForcePass {
     ((dt = std::min(dt, std::get<I>(terms_).dt(std::get<I>(limits)))), ...);
     return dt;
   }
+  // The end of the block of real particles from i0.
+  template <std::size_t... I>
+  [[gnu::always_inline]] void finish_block(TermContext& ctx, std::size_t i0, Limits& acc,
+                                           std::index_sequence<I...>) noexcept {
+    const std::size_t i1 = std::min(i0 + kB, ctx.s.size());
+    const std::size_t m0 = std::clamp(ctx.first, i0, i1), m1 = std::clamp(ctx.last, m0, i1);
+    (end_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, i0, i1), ...);
+    (limit_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, m0, m1, std::get<I>(acc)), ...);
+  }
+  [[gnu::flatten]] void finish_baseline(TermContext& ctx, std::size_t i0, Limits& acc) noexcept {
+    finish_block(ctx, i0, acc, Index{});
+  }
+#if SPHTUBE_BANDED_PAIRS_V3
+  [[gnu::target("arch=x86-64-v3"), gnu::flatten]] void finish_v3(TermContext& ctx, std::size_t i0,
+                                                                  Limits& acc) noexcept {
+    finish_block(ctx, i0, acc, Index{});
+  }
+#endif
   template <class Term, class SumColumn>
   [[gnu::always_inline]] static void end_loop(Term& term, const SumColumn& sums, TermContext& ctx, std::size_t i0,
                                               std::size_t i1) noexcept {
