@@ -182,8 +182,9 @@ class ForcePassOf final : public ForcePass {
   bool smoothed_pressure() const override { return (Terms::kSmoothedPressure || ...); }
 
   // For the tests: the pairs alone (after prepare), into `rates` for the
-  // real particles; what the pairs gave extended particle k (until the
-  // next prepare), and the baseline blocks instead of the x86-64-v3 ones.
+  // real particles; what the pairs gave extended particle k (a moving
+  // particle's read from the rates the pass was given, while they last),
+  // and the baseline blocks instead of the x86-64-v3 ones.
   void pairs_only(const Fluid& f, Rates& rates) { pairs(f, rates); }
   RateSum rates(std::size_t k) const noexcept {
     if (k < first_real_ || k >= end_real_) return edge_[edge_index(k)];
@@ -384,23 +385,26 @@ class ForcePassOf final : public ForcePass {
   // masking stands for the scan's end; 0 means no pairs.
   [[gnu::always_inline]] std::size_t band_of(const Fluid& f, std::size_t k0, std::size_t k1) const noexcept {
     const std::size_t n = f.size();
-    std::size_t band = 0;
-    for (std::size_t k = k0; k < k1; ++k) band = std::max<std::size_t>(band, std::max(left_[k], right_[k]));
     // a partner j left of the block reaches up to j + right_[j]; one right
     // of it down to j - left_[j]
     if (k1 - k0 == kB && k0 >= kB && k1 + kB <= n) {
       // a whole block inside the arrays: loops of fixed length, offsets
-      // counted from the block's ends
+      // counted from the block's ends, in 32-bit lanes, which GCC
+      // vectorises (its size_t loops of bytes it did not)
+      unsigned band = 0;
+      for (std::size_t b = 0; b < kB; ++b) band = std::max({band, unsigned{left_[k0 + b]}, unsigned{right_[k0 + b]}});
       for (std::size_t b = 0; b < kB; ++b) {
-        const std::size_t to_block = kB - b;  // partner k0 - kB + b reaches the block past this
-        const std::size_t in = right_[k0 - kB + b];
-        band = std::max(band, in >= to_block ? std::min(in, to_block + kB - 1) : 0);
-        const std::size_t from_block = b + 1;  // partner k1 + b, likewise
-        const std::size_t in_l = left_[k1 + b];
-        band = std::max(band, in_l >= from_block ? std::min(in_l, from_block + kB - 1) : 0);
+        const auto to_block = static_cast<unsigned>(kB - b);  // partner k0 - kB + b reaches the block past this
+        const unsigned in = right_[k0 - kB + b];
+        band = std::max(band, in >= to_block ? std::min(in, to_block + unsigned{kB} - 1) : 0u);
+        const auto from_block = static_cast<unsigned>(b + 1);  // partner k1 + b, likewise
+        const unsigned in_l = left_[k1 + b];
+        band = std::max(band, in_l >= from_block ? std::min(in_l, from_block + unsigned{kB} - 1) : 0u);
       }
-      return std::min(band, kB);
+      return std::min<std::size_t>(band, kB);
     }
+    std::size_t band = 0;
+    for (std::size_t k = k0; k < k1; ++k) band = std::max<std::size_t>(band, std::max(left_[k], right_[k]));
     for (std::size_t j = k0 - std::min(k0, kB); j < k0; ++j)
       if (j + right_[j] >= k0) band = std::max(band, std::min<std::size_t>(j + right_[j], k1 - 1) - j);
     for (std::size_t j = k1; j < std::min(n, k1 + kB); ++j)
