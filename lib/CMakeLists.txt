@@ -47,11 +47,12 @@ endforeach()
 # -ffp-contract=off: those sums have an x86-64-v3 clone, and with it GCC
 # would fuse multiplies and adds there and nowhere else, so that the bits
 # would depend on the processor. (Both are SPHTUBE_VECTOR_FLAGS.)
+# -fno-math-errno: without it GCC makes sqrt a test and a conditional call
+# (to set errno for a negative argument, which nothing here reads) that
+# keeps a loop scalar; the root itself is the same correctly rounded one.
 set_source_files_properties(${sphtube_scheme_sources} PROPERTIES COMPILE_OPTIONS
-                            "-fno-var-tracking-assignments;${SPHTUBE_VECTOR_FLAGS}")
-# The step's vectorised blocks likewise, and -fno-math-errno, without which
-# GCC makes sqrt a test and a conditional call (to set errno for a negative
-# argument, which nothing here reads) that keeps the loop scalar.
+                            "-fno-var-tracking-assignments;${SPHTUBE_VECTOR_FLAGS};-fno-math-errno")
+# The step's vectorised blocks likewise.
 set_source_files_properties(src/scheme/step_blocks.cpp PROPERTIES COMPILE_OPTIONS
                             "${SPHTUBE_VECTOR_FLAGS};-fno-math-errno")
 

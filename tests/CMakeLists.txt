@@ -49,7 +49,7 @@ add_dependencies(sphtube_tests sphtube sphtube_plugin_netcdf
 # As the schemes are (lib/CMakeLists.txt), so that the banded sums tested
 # are the vectorised ones and the scalar references compile alike.
 set_source_files_properties(unit/test_banded.cpp unit/test_step_blocks.cpp unit/test_force_pass.cpp PROPERTIES COMPILE_OPTIONS
-                            "${SPHTUBE_VECTOR_FLAGS}")
+                            "${SPHTUBE_VECTOR_FLAGS};-fno-math-errno")
 catch_discover_tests(sphtube_tests)
 
 # The manual pages against the binary they document, and the version that
