@@ -39,6 +39,7 @@ struct Case {
   double factor;
   std::size_t n = kParticles;
   std::size_t nan_h = kNone;  // a particle whose h is NaN
+  std::size_t ghosts = 0;     // the first and the last this many are ghosts
 };
 
 // n particles, spacing 0.01 for the first half (from x = -1) and `ratio`
@@ -71,8 +72,11 @@ Fluid make_fluid(const Case& c) {
     f.u.push_back(f.p.back() / (0.4 * f.rho.back()));
     x += dx;
   }
-  f.layer.first_real = 0;
-  f.layer.n_real = c.n;
+  // The ghosts' sources are any real particles: the pass reads only the
+  // extended arrays, and the sources for the terms' inputs.
+  f.layer.first_real = c.ghosts;
+  f.layer.n_real = c.n - 2 * c.ghosts;
+  for (std::size_t g = 0; g < 2 * c.ghosts; ++g) f.layer.ghost_sources.push_back(g % f.layer.n_real);
   return f;
 }
 
@@ -171,13 +175,13 @@ bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)
 void check_pass(const Case& c, bool baseline, int threads) {
   const Fluid f = make_fluid<KernelM4>(c);
   ParticleState s;
-  s.resize(c.n);
+  s.resize(f.layer.n_real);
   const Terms t;
   Pass pass = make_pass(threads, t);
   if (baseline) pass.use_baseline_blocks();
   pass.prepare(s, f);
   Rates rates;
-  rates.resize(c.n);
+  rates.resize(f.layer.n_real);
   pass.pairs_only(f, rates);
   std::size_t widest = 0;
   const std::vector<Expected> expected = oracle(f, t, s, widest);
@@ -186,10 +190,12 @@ void check_pass(const Case& c, bool baseline, int threads) {
     const Expected& e = expected[k];
     const auto sums = pass.sums(k);
     INFO("n " << c.n << ", spacing ratio " << c.ratio << ", wide particle " << c.wide.at(0) << ", NaN h at "
-              << c.nan_h << (baseline ? ", baseline" : ", best") << " blocks, " << threads << " threads, particle "
-              << k);
-    CHECK(same(pass.rates(k).dv_dt, e.rates.dv_dt));
-    CHECK(same(pass.rates(k).du_dt, e.rates.du_dt));
+              << c.nan_h << ", " << c.ghosts << " ghosts each end" << (baseline ? ", baseline" : ", best")
+              << " blocks, " << threads << " threads, particle " << k);
+    // a real particle's rates are the scheme's, a ghost's the pass's own
+    const bool ghost = f.layer.is_ghost(k);
+    CHECK(same(ghost ? pass.rates(k).dv_dt : rates.dv_dt[k - c.ghosts], e.rates.dv_dt));
+    CHECK(same(ghost ? pass.rates(k).du_dt : rates.du_dt[k - c.ghosts], e.rates.du_dt));
     CHECK(same(std::get<2>(sums).sum, e.div_sum));
     CHECK(same(std::get<3>(sums).v_sig, e.v_sig));
     nan += std::isnan(e.rates.dv_dt);
@@ -213,6 +219,16 @@ TEST_CASE("the banded pair pass gives each particle the oracle's sums to the bit
   // than a few blocks
   cases.push_back(Case{8.0, {100}, 20.0, kParticles, 60});
   for (const std::size_t n : {1, 2, 31, 33, 65}) cases.push_back(Case{8.0, {n / 2}, 12.0, n});
+  // ghosts at both ends: 3, and 40 (more than a block, so that a banded
+  // block holds ghosts and real particles); wide particles 20 from each end,
+  // ghosts among the 40, whose pairs reach beyond a block into the real
+  // particles (the wide phase adds to ghosts)
+  for (const std::size_t g : {3, 40})
+    for (const Case& c : {Case{8.0, {118}, 12.0}, Case{8.0, {20, 280}, 20.0}}) {
+      Case with = c;
+      with.ghosts = g;
+      cases.push_back(with);
+    }
   for (const Case& c : cases)
     for (const bool baseline : {false, true})
       for (const int threads : {1, 2}) check_pass(c, baseline, threads);
