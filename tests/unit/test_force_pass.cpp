@@ -269,9 +269,12 @@ TEST_CASE("the pass's end gives the moving particles' rates, dh/dt and the condi
         const bool moving = i >= kFirst && i < kLast;
         CHECK(rates.dv_dt[i] == (moving ? pairs.dv_dt[i] : 0.0));
         CHECK(rates.du_dt[i] == (moving ? pairs.du_dt[i] : 0.0));
-        // what the reaction of the ends reads
-        CHECK(pass.dv_dt(i) == pairs.dv_dt[i]);
-        CHECK(pass.rates(i).du_dt == pairs.du_dt[i]);
+        // what the reaction of the ends reads (the frozen particles' only:
+        // the pass lets go of the moving ones' when the run ends)
+        if (!moving) {
+          CHECK(pass.dv_dt(i) == pairs.dv_dt[i]);
+          CHECK(pass.rates(i).du_dt == pairs.du_dt[i]);
+        }
         const auto sums = pass.sums(i);
         CHECK(rates.dh_dt[i] == s.h[i] * (-std::get<2>(sums).sum / (f.omega[i] * f.rho[i])));
         const double v_sig = std::get<3>(sums).v_sig, a = std::abs(pairs.dv_dt[i]);

@@ -166,7 +166,9 @@ class ForcePassOf final : public ForcePass {
 
   double run(TermContext& ctx) override {
     pairs(ctx.f, ctx.rates);
-    return finish(ctx, Index{});
+    const double dt = finish(ctx, Index{});
+    dv_ = du_ = nullptr;  // ctx.rates may be swapped away; dv_dt() reads only ends
+    return dt;
   }
 
   double dv_dt(std::size_t k) const override { return rates(k).dv_dt; }
@@ -183,15 +185,16 @@ class ForcePassOf final : public ForcePass {
 
   // For the tests: the pairs alone (after prepare), into `rates` for the
   // real particles; what the pairs gave extended particle k (a moving
-  // particle's read from the rates the pass was given, while they last),
-  // and the baseline blocks instead of the x86-64-v3 ones.
+  // particle's read from the rates pairs_only was given, so not after
+  // run()), and the baseline blocks instead of the x86-64-v3 ones.
   void pairs_only(const Fluid& f, Rates& rates) { pairs(f, rates); }
   RateSum rates(std::size_t k) const noexcept {
-    if (k < first_real_ || k >= end_real_) return edge_[edge_index(k)];
+    const bool real = k >= first_real_ && k < end_real_;
     const std::size_t i = k - first_real_, last = end_real_ - first_real_ - frozen_right_;
-    if (i < frozen_left_) return frozen_[i];
-    if (i >= last) return frozen_[frozen_left_ + i - last];
-    return RateSum{dv_[i], du_[i]};
+    if (real && i < frozen_left_) return frozen_[i];
+    if (real && i >= last) return frozen_[frozen_left_ + i - last];
+    const auto [dv, du] = slot(*this, k);
+    return RateSum{*dv, *du};
   }
   Sums sums(std::size_t k) const noexcept {
     return [&]<std::size_t... I>(std::index_sequence<I...>) { return Sums{std::get<I>(sums_)[k]...}; }(Index{});
@@ -335,24 +338,28 @@ class ForcePassOf final : public ForcePass {
     ((std::get<I>(sums_)[j].merge(std::get<I>(out.sum_j))), ...);
   }
 
-  // Where extended particle k's rates go: a real particle's into the
-  // scheme's rates, a ghost's into edge_ (the left ghosts, then the right).
-  std::size_t edge_index(std::size_t k) const noexcept { return k < first_real_ ? k : k - (end_real_ - first_real_); }
-  [[gnu::always_inline]] void store_rates(std::size_t k, double dv, double du) noexcept {
-    if (k >= first_real_ && k < end_real_) {
-      dv_[k - first_real_] = dv;
-      du_[k - first_real_] = du;
-    } else {
-      edge_[edge_index(k)] = RateSum{dv, du};
+  // Where extended particle k's pair rates are: a real particle's in the
+  // scheme's rates (dv_, du_), a ghost's in edge_ (the left ghosts, then
+  // the right). The one map, for the pass and for its const readers.
+  template <class Self>
+  [[gnu::always_inline]] static auto slot(Self& self, std::size_t k) noexcept {
+    using D = std::conditional_t<std::is_const_v<Self>, const double, double>;
+    if (k >= self.first_real_ && k < self.end_real_) {
+      const std::size_t i = k - self.first_real_;
+      return std::pair<D*, D*>{self.dv_ + i, self.du_ + i};
     }
+    auto& edge = self.edge_[k < self.first_real_ ? k : k - (self.end_real_ - self.first_real_)];
+    return std::pair<D*, D*>{&edge.dv_dt, &edge.du_dt};
+  }
+  [[gnu::always_inline]] void store_rates(std::size_t k, double dv, double du) noexcept {
+    const auto [dv_k, du_k] = slot(*this, k);
+    *dv_k = dv;
+    *du_k = du;
   }
   void add_rates(std::size_t k, double dv, double du) noexcept {
-    if (k >= first_real_ && k < end_real_) {
-      dv_[k - first_real_] += dv;
-      du_[k - first_real_] += du;
-    } else {
-      edge_[edge_index(k)].merge(RateSum{dv, du});
-    }
+    const auto [dv_k, du_k] = slot(*this, k);
+    *dv_k += dv;
+    *du_k += du;
   }
 
   // The pair of extended particles i < j, with the terms inlined into one
@@ -598,9 +605,9 @@ class ForcePassOf final : public ForcePass {
   std::tuple<Column<typename Terms::Input>...> inputs_;
   std::tuple<Column<typename Terms::Sum>...> sums_;
   // The pairs' rates: the real particles' go straight into the scheme's
-  // (dv_, du_: ctx.rates of the run), the ghosts' into edge_; finish()
-  // keeps the frozen particles' in frozen_ (the left end's, then the
-  // right's) before it zeroes them.
+  // (dv_, du_: ctx.rates of the run, cleared when it ends), the ghosts'
+  // into edge_; finish() keeps the frozen particles' in frozen_ (the left
+  // end's, then the right's) before it zeroes them.
   double *dv_ = nullptr, *du_ = nullptr;
   std::size_t first_real_ = 0, end_real_ = 0;
   std::vector<RateSum> edge_;
