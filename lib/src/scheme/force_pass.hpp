@@ -543,17 +543,9 @@ class ForcePassOf final : public ForcePass {
   template <std::size_t... I>
   double finish(TermContext& ctx, std::index_sequence<I...>) {
     const std::size_t n = ctx.s.size();
-    double* dv = ctx.rates.dv_dt.data();
-    double* du = ctx.rates.du_dt.data();
     frozen_left_ = ctx.first;
     frozen_right_ = n - ctx.last;
     frozen_.resize(frozen_left_ + frozen_right_);
-    for (std::size_t i = 0; i < ctx.first; ++i) frozen_[i] = RateSum{dv[i], du[i]};
-    for (std::size_t i = ctx.last; i < n; ++i) frozen_[ctx.first + i - ctx.last] = RateSum{dv[i], du[i]};
-    std::fill(dv, dv + ctx.first, 0.0);
-    std::fill(du, du + ctx.first, 0.0);
-    std::fill(dv + ctx.last, dv + n, 0.0);
-    std::fill(du + ctx.last, du + n, 0.0);
     const Limits limits = threads_.parallel_reduce(
         0, (n + kB - 1) / kB, Limits{},
         [&](std::size_t c, Limits& acc) {
@@ -576,6 +568,16 @@ class ForcePassOf final : public ForcePass {
                                            std::index_sequence<I...>) noexcept {
     const std::size_t i1 = std::min(i0 + kB, ctx.s.size());
     const std::size_t m0 = std::clamp(ctx.first, i0, i1), m1 = std::clamp(ctx.last, m0, i1);
+    double* dv = ctx.rates.dv_dt.data();
+    double* du = ctx.rates.du_dt.data();
+    const auto keep_frozen = [&](std::size_t begin, std::size_t end, std::size_t to) {
+      for (std::size_t i = begin; i < end; ++i) {
+        frozen_[to + i - begin] = RateSum{dv[i], du[i]};
+        dv[i] = du[i] = 0.0;
+      }
+    };
+    keep_frozen(i0, m0, i0);                         // the left end's, from frozen_[0]
+    keep_frozen(m1, i1, ctx.first + m1 - ctx.last);  // the right end's, after them
     (end_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, i0, i1), ...);
     (limit_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, m0, m1, std::get<I>(acc)), ...);
   }
