@@ -100,16 +100,22 @@ void check_first_steps(const Rule& rule, const Fluid& f, bool expect_further) {
         sums.dy_dh[c][b] = scan[c].second;
       }
     }
+    // into copies of the block's h, rho and Omega
+    std::array<double, kDensityBlock> h, rho, omega;
+    std::copy_n(&f.h[k0], kDensityBlock, h.begin());
+    rho.fill(-7.0);
+    omega.fill(-7.0);
     BlockSteps steps;
-    rule.first_steps(sums, &f.h[k0], &f.m[k0], steps);
+    rule.first_steps(sums, h.data(), rho.data(), omega.data(), &f.m[k0], steps);
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
       const std::size_t k = k0 + b;
       const DensityResult want = rule.solve(f, k, f.h[k], f.m[k]);
       const bool done = steps.done[b] != 0.0;
       (done ? final_steps : further) += 1;
-      const DensityResult got = done ? DensityResult{steps.h[b], steps.rho[b], steps.omega[b], true}
-                                     : rule.solve(f, k, f.h[k], f.m[k], sums.at(b));
       INFO("particle " << k << ", final " << done);
+      CHECK(steps.h_start[b] == f.h[k]);
+      const DensityResult got = done ? DensityResult{h[b], rho[b], omega[b], true}
+                                     : rule.solve(f, k, steps.h_start[b], f.m[k], sums.at(b));
       CHECK(got.ok == want.ok);
       CHECK(got.h == want.h);
       CHECK(got.rho == want.rho);

@@ -97,22 +97,23 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
         typename Smoothing::BlockSums sums;
         BlockSteps steps;
         const bool banded = i1 - i0 == kB && Smoothing::Base::block_sums(fluid_, fluid_.real(i0), &s_.h[i0], sums);
-        if (banded) smoothing_.first_steps(sums, &s_.h[i0], &s_.m[i0], steps);
+        // the first steps written straight into the state; the ones not
+        // final solved on from their start
+        if (banded) smoothing_.first_steps(sums, &s_.h[i0], &s_.rho[i0], &s_.omega[i0], &s_.m[i0], steps);
         for (std::size_t i = i0; i < i1; ++i) {
           const std::size_t k = fluid_.real(i), b = i - i0;
-          const DensityResult d =
-              !banded                 ? smoothing_.solve(fluid_, k, s_.h[i], s_.m[i])
-              : steps.done[b] != 0.0 ? DensityResult{steps.h[b], steps.rho[b], steps.omega[b], true}
-                                     : smoothing_.solve(fluid_, k, s_.h[i], s_.m[i], sums.at(b));
+          if (banded && steps.done[b] != 0.0) continue;
+          const DensityResult d = banded ? smoothing_.solve(fluid_, k, steps.h_start[b], s_.m[i], sums.at(b))
+                                         : smoothing_.solve(fluid_, k, s_.h[i], s_.m[i]);
           if (!d.ok) {
-            r.failed = std::min(r.failed, i);
+            r.failed = std::min(r.failed, i);  // the run fails: h_max below does not matter
             continue;
           }
           s_.h[i] = d.h;
           s_.rho[i] = d.rho;
           s_.omega[i] = d.omega;
-          r.h_max = std::max(r.h_max, d.h);
         }
+        for (std::size_t i = i0; i < i1; ++i) r.h_max = std::max(r.h_max, s_.h[i]);
       },
       [](Result a, Result b) { return Result{std::max(a.h_max, b.h_max), std::min(a.failed, b.failed)}; });
   if (result.failed != kNoParticle)

@@ -239,11 +239,13 @@ struct SmoothingSums {
 #endif
 };
 
-// A block's results after the first Newton step, for a vectorised loop:
-// done[b] = 1 where they are final (the step within the tolerance, Omega
-// > 0), else 0 and the particle's solve() goes on from its sums.
+// Which of a block's particles the first Newton step left final (done[b]
+// = 1: the step within the tolerance, Omega > 0) and which not (0:
+// solve() goes on from the particle's sums at h_start[b], the h the step
+// started from). first_steps writes every particle's step into the
+// block's h, rho and Omega, final or not.
 struct BlockSteps {
-  std::array<double, kDensityBlock> h, rho, omega, done;
+  std::array<double, kDensityBlock> done, h_start;
 };
 
 template <class Kernel>
@@ -260,13 +262,15 @@ struct FixedSmoothing {
   DensityResult solve(const Fluid&, std::size_t, double h, double, const Sums& at_h) const {
     return {h, at_h[0].first, 1.0, true};
   }
-  // A block's results from its sums (AdaptiveSmoothing::first_steps): all final.
-  void first_steps(const BlockSums& sums, const double* h, const double*, BlockSteps& out) const {
+  // A block's results from its sums (AdaptiveSmoothing::first_steps): all
+  // final, h as it was.
+  void first_steps(const BlockSums& sums, const double* h, double* __restrict rho, double* __restrict omega,
+                   const double*, BlockSteps& out) const {
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
-      out.h[b] = h[b];
-      out.rho[b] = sums.y[0][b];
-      out.omega[b] = 1.0;
+      rho[b] = sums.y[0][b];
+      omega[b] = 1.0;
       out.done[b] = 1.0;
+      out.h_start[b] = h[b];
     }
   }
 };
@@ -325,43 +329,49 @@ struct AdaptiveSmoothing {
   }
 
   // solve()'s first Newton step for a whole block from its sums, with the
-  // same expressions, so the same bits; out.done[b] = 0 where solve() must
-  // go on (or fail). Vectorised, and in two versions like block_sums.
+  // same expressions, so the same bits, written into the block's h, rho
+  // and Omega; out.done[b] = 0 where solve() must go on (or fail) from
+  // out.h_start[b]. Vectorised, and in two versions like block_sums. (Into
+  // local arrays, copied out after: else GCC at -O2 does not vectorise a
+  // loop that needs a run-time check that the outputs overlap none of the
+  // inputs; restrict pointers were not enough. Every lane is stored, final
+  // or not: a store under a condition GCC makes a branch, and then it does
+  // not vectorise the loop.)
 #if SPHTUBE_BANDED_DENSITY
-  [[gnu::target("default")]] void first_steps(const BlockSums& sums, const double* h, const double* m,
-                                              BlockSteps& out) const {
-    first_steps_of(sums, h, m, out);
+  [[gnu::target("default")]] void first_steps(const BlockSums& sums, double* h, double* rho, double* omega,
+                                              const double* m, BlockSteps& out) const {
+    first_steps_of(sums, h, rho, omega, m, out);
   }
-  [[gnu::target("arch=x86-64-v3")]] void first_steps(const BlockSums& sums, const double* h, const double* m,
-                                                     BlockSteps& out) const {
-    first_steps_of(sums, h, m, out);
+  [[gnu::target("arch=x86-64-v3")]] void first_steps(const BlockSums& sums, double* h, double* rho, double* omega,
+                                                     const double* m, BlockSteps& out) const {
+    first_steps_of(sums, h, rho, omega, m, out);
   }
 #else
-  void first_steps(const BlockSums& sums, const double* h, const double* m, BlockSteps& out) const {
-    first_steps_of(sums, h, m, out);
+  void first_steps(const BlockSums& sums, double* h, double* rho, double* omega, const double* m,
+                   BlockSteps& out) const {
+    first_steps_of(sums, h, rho, omega, m, out);
   }
 #endif
-  // (Into local arrays, copied out after: else GCC at -O2 does not
-  // vectorise a loop that needs a run-time check that out overlaps none
-  // of the inputs.)
-  [[gnu::always_inline]] void first_steps_of(const BlockSums& sums, const double* h, const double* m,
-                                             BlockSteps& out) const {
+  [[gnu::always_inline]] void first_steps_of(const BlockSums& sums, double* h, double* rho, double* omega,
+                                             const double* m, BlockSteps& out) const {
     BlockSteps local;
+    std::array<double, kDensityBlock> h_new, rho_new, omega_new;
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
       const double y_sum = sums.y[0][b], dy_dh = sums.dy_dh[0][b];
-      const double h_new = newton_step(h[b], kByNumber ? 1.0 : m[b], y_sum, dy_dh);
-      const double dh = h_new - h[b];
+      const double h1 = newton_step(h[b], kByNumber ? 1.0 : m[b], y_sum, dy_dh);
+      const double dh = h1 - h[b];
       const double y = y_sum + dy_dh * dh;
-      const double omega = 1.0 + h_new / y * dy_dh;
-      local.h[b] = h_new;
-      if constexpr (kByNumber)
-        local.rho[b] = sums.y[1][b] + sums.dy_dh[1][b] * dh;
-      else
-        local.rho[b] = y;
-      local.omega[b] = omega;
-      local.done[b] = std::abs(dh) < linear_tolerance * h[b] && omega > 0.0 ? 1.0 : 0.0;
+      const double omega1 = 1.0 + h1 / y * dy_dh;
+      h_new[b] = h1;
+      rho_new[b] = kByNumber ? sums.y[1][b] + sums.dy_dh[1][b] * dh : y;
+      omega_new[b] = omega1;
+      local.done[b] = std::abs(dh) < linear_tolerance * h[b] && omega1 > 0.0 ? 1.0 : 0.0;
+      local.h_start[b] = h[b];
     }
     out = local;
+    std::copy(h_new.begin(), h_new.end(), h);
+    std::copy(rho_new.begin(), rho_new.end(), rho);
+    std::copy(omega_new.begin(), omega_new.end(), omega);
   }
 
   // The Newton step of y_sum(h) = eta w / h, w the particle's own weight
