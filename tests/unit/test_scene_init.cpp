@@ -186,6 +186,20 @@ TEST_CASE("init makes the summation density the intended density to 1e-5", "[uni
   CHECK(density_error(w, 0.02) < 1e-5);
 }
 
+TEST_CASE("a kernel support over half the periodic box is an error, found from every particle's h", "[unit][init]") {
+  // 64 particles of a unit periodic box, h = eta dx: support 2 eta / 64,
+  // so eta 12 gives 0.375 and eta 20 gives 0.625 (past half the box, where
+  // a pair would count twice, particle and image). Two whole blocks of the
+  // banded density sums (kDensityBlock = 32) and gas at rest: where those
+  // sums run (x86-64-v3), every h comes from their first Newton step and
+  // none from solve().
+  const auto load = [](const char* eta) {
+    return Scene::load("sound-wave", {"particles.n=64", std::string("sph.eta=") + eta});
+  };
+  CHECK_NOTHROW(make_initial_snapshot(load("12")));
+  CHECK_THROWS_WITH(make_initial_snapshot(load("20")), Catch::Contains("exceeds half the periodic box"));
+}
+
 TEST_CASE("the new scenes' uniform regions have the intended summation density to 1e-5", "[unit][init]") {
   // Margins: 3 kernel supports of the coarser side's h from each jump and
   // end (M4, eta 1.2).
