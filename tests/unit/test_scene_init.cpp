@@ -190,9 +190,11 @@ TEST_CASE("a kernel support over half the periodic box is an error, found from e
   // 64 particles of a unit periodic box, h = eta dx: support 2 eta / 64,
   // so eta 12 gives 0.375 and eta 20 gives 0.625 (past half the box, where
   // a pair would count twice, particle and image). Two whole blocks of the
-  // banded density sums (kDensityBlock = 32) and gas at rest: where those
-  // sums run (x86-64-v3), every h comes from their first Newton step and
-  // none from solve().
+  // banded density sums (kDensityBlock = 32) of nearly uniform gas (the
+  // scene's wave is 1e-4): where those sums run (x86-64-v3), the largest h
+  // comes from their first Newton step, not from solve() (taking the
+  // largest h from solve()'s particles alone fails here, and passed every
+  // other test).
   const auto load = [](const char* eta) {
     return Scene::load("sound-wave", {"particles.n=64", std::string("sph.eta=") + eta});
   };

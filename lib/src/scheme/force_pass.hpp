@@ -190,9 +190,8 @@ class ForcePassOf final : public ForcePass {
   void pairs_only(const Fluid& f, Rates& rates) { pairs(f, rates); }
   RateSum rates(std::size_t k) const noexcept {
     const bool real = k >= first_real_ && k < end_real_;
-    const std::size_t i = k - first_real_, last = end_real_ - first_real_ - frozen_right_;
-    if (real && i < frozen_left_) return frozen_[i];
-    if (real && i >= last) return frozen_[frozen_left_ + i - last];
+    const std::size_t i = k - first_real_;
+    if (real && (i < frozen_left_ || i >= end_real_ - first_real_ - frozen_right_)) return frozen_[frozen_index(i)];
     const auto [dv, du] = slot(*this, k);
     return RateSum{*dv, *du};
   }
@@ -439,7 +438,10 @@ class ForcePassOf final : public ForcePass {
   }
   [[gnu::flatten, gnu::optimize("no-tree-sink")]] void block_baseline(const Fluid& f, std::size_t k0) { block(f, k0); }
 #if SPHTUBE_BANDED_PAIRS_V3
-  [[gnu::target("arch=x86-64-v3"), gnu::flatten, gnu::optimize("no-tree-sink")]] void block_v3(const Fluid& f, std::size_t k0) { block(f, k0); }
+  [[gnu::target("arch=x86-64-v3"), gnu::flatten, gnu::optimize("no-tree-sink")]] void block_v3(const Fluid& f,
+                                                                                                  std::size_t k0) {
+    block(f, k0);
+  }
 #endif
 
   // The loops over the block's 32 pairs and 32 particles have a fixed trip
@@ -570,14 +572,14 @@ class ForcePassOf final : public ForcePass {
     const std::size_t m0 = std::clamp(ctx.first, i0, i1), m1 = std::clamp(ctx.last, m0, i1);
     double* dv = ctx.rates.dv_dt.data();
     double* du = ctx.rates.du_dt.data();
-    const auto keep_frozen = [&](std::size_t begin, std::size_t end, std::size_t to) {
+    const auto keep_frozen = [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
-        frozen_[to + i - begin] = RateSum{dv[i], du[i]};
+        frozen_[frozen_index(i)] = RateSum{dv[i], du[i]};
         dv[i] = du[i] = 0.0;
       }
     };
-    keep_frozen(i0, m0, i0);                         // the left end's, from frozen_[0]
-    keep_frozen(m1, i1, ctx.first + m1 - ctx.last);  // the right end's, after them
+    keep_frozen(i0, m0);  // the left end's
+    keep_frozen(m1, i1);  // the right end's
     (end_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, i0, i1), ...);
     (limit_loop(std::get<I>(terms_), std::get<I>(sums_), ctx, m0, m1, std::get<I>(acc)), ...);
   }
@@ -608,13 +610,17 @@ class ForcePassOf final : public ForcePass {
   std::tuple<Column<typename Terms::Sum>...> sums_;
   // The pairs' rates: the real particles' go straight into the scheme's
   // (dv_, du_: ctx.rates of the run, cleared when it ends), the ghosts'
-  // into edge_; finish() keeps the frozen particles' in frozen_ (the left
-  // end's, then the right's) before it zeroes them.
+  // into edge_; finish_block keeps the frozen particles' in frozen_ (the
+  // left end's, then the right's: frozen_index) before it zeroes them.
   double *dv_ = nullptr, *du_ = nullptr;
   std::size_t first_real_ = 0, end_real_ = 0;
   std::vector<RateSum> edge_;
   std::vector<RateSum> frozen_;
   std::size_t frozen_left_ = 0, frozen_right_ = 0;
+  // Where frozen real particle i's rates are kept in frozen_.
+  std::size_t frozen_index(std::size_t i) const noexcept {
+    return i < frozen_left_ ? i : frozen_left_ + i - (end_real_ - first_real_ - frozen_right_);
+  }
   std::vector<unsigned char> wide_;  // per block: a particle with pairs wider than kB
   std::vector<unsigned char> left_, right_;  // per extended particle: count_reaches
   bool v3_ = false;  // the x86-64-v3 versions of the blocks
