@@ -451,7 +451,7 @@ TEST_CASE("velocity divergence: div v = a for v = a x on a lattice, and dh/dt = 
       sums[j].merge(sum_j);
     }
   TermContext ctx{s, rates, f, 0, f.size()};
-  for (std::size_t i = 0; i < f.size(); ++i) div.end(f, i, i, sums[i], ctx);
+  div.end_range(f, sums, ctx, 0, f.size());
   // (div v)_i = -1 / (Omega_i rho_i) sum_j m_j v_ij dW_ij(h_i)/dx_i, which for
   // v = a x on a lattice is a sum_j m_j |x_ij| |dW/dr| / sum_j m_j W: a to the
   // lattice's discretisation error, measured 2.05e-2 relative (M4, eta 1.2:
@@ -471,15 +471,24 @@ TEST_CASE("velocity divergence: div v = a for v = a x on a lattice, and dh/dt = 
   for (std::size_t i = 0; i < f.size(); ++i) CHECK(rates.dh_dt[i] == Approx(s.h[i] * div.div_v[i]).epsilon(kRoundOff));
   CHECK(rates.dh_dt[kCentre] > 0.0);  // an expanding flow: h grows
 
-  // Without a switch to read it div v is not kept, and dh/dt is the same.
-  VelocityDivergence rate_only{{}, true, false, {}};
-  rate_only.init(s);
-  Rates rates_only;
-  rates_only.resize(s.size());
-  TermContext ctx_only{s, rates_only, f, 0, f.size()};
-  for (std::size_t i = 0; i < f.size(); ++i) rate_only.end(f, i, i, sums[i], ctx_only);
-  CHECK(rate_only.div_v.empty());
-  CHECK(rates_only.dh_dt == rates.dh_dt);
+  // The flags' other two settings, each with rates of its own: without a
+  // switch to read it div v is not kept, and dh/dt is the same; with fixed
+  // h and a switch, div v is kept and no dh/dt written.
+  const auto with_flags = [&](bool h_rate, bool keep) {
+    VelocityDivergence term{{}, h_rate, keep, {}};
+    term.init(s);
+    Rates own;
+    own.resize(s.size());
+    TermContext own_ctx{s, own, f, 0, f.size()};
+    term.end_range(f, sums, own_ctx, 0, f.size());
+    return std::pair{term.div_v, own.dh_dt};
+  };
+  const auto [rate_div_v, rate_dh_dt] = with_flags(true, false);
+  CHECK(rate_div_v.empty());
+  CHECK(rate_dh_dt == rates.dh_dt);
+  const auto [kept_div_v, kept_dh_dt] = with_flags(false, true);
+  CHECK(kept_div_v == div.div_v);
+  CHECK(std::all_of(kept_dh_dt.begin(), kept_dh_dt.end(), [](double r) { return r == 0.0; }));
 }
 
 namespace {
@@ -697,7 +706,7 @@ TEST_CASE("Courant and force conditions against their formulas", "[unit][terms]"
       sums[i + 1].merge(sum_j);
     }
     CourantCondition::Limit acc;
-    for (std::size_t k = 0; k < f.size(); ++k) cc.limit(f, k, k, sums[k], ctx, acc);
+    cc.limit_range(f, sums, ctx, 0, f.size(), acc);
     return cc.dt(acc);
   };
   SECTION("signal: dt = C min_i h_i / max_j (cs_i + cs_j - beta min(w_ij, 0))") {
@@ -723,14 +732,48 @@ TEST_CASE("Courant and force conditions against their formulas", "[unit][terms]"
     ForceCondition fc;
     fc.factor = 0.25;
     ForceCondition::Limit acc;
-    for (std::size_t k = 0; k < f.size(); ++k) fc.limit(f, k, k, TermBase::Sum{}, ctx, acc);
+    fc.limit_range(f, std::vector<TermBase::Sum>(f.size()), ctx, 0, f.size(), acc);
     const double expected = 0.25 * std::sqrt(std::min({0.5 / 2.0, 0.4 / 0.5, 0.7 / 8.0}));
     CHECK(fc.dt(acc) == Approx(expected).epsilon(kRoundOff));
     fc.factor = 0.0;
     ForceCondition::Limit none;
-    for (std::size_t k = 0; k < f.size(); ++k) fc.limit(f, k, k, TermBase::Sum{}, ctx, none);
+    fc.limit_range(f, std::vector<TermBase::Sum>(f.size()), ctx, 0, f.size(), none);
     CHECK(std::isinf(fc.dt(none)));
   }
+}
+
+TEST_CASE("the conditions' folds: the extreme in any lane and the tail, NaN passed over", "[unit][terms]") {
+  // fold_min and fold_max keep four lanes, then a tail of up to three: the
+  // extreme put at every place of ranges from 0 to 11 long, from offsets 0
+  // and 3, must come out, and a NaN anywhere must change nothing.
+  std::vector<double> values(16);
+  for (std::size_t i0 : {0, 3})
+    for (std::size_t n = 0; n <= 11; ++n)
+      for (std::size_t at = i0; at < i0 + n; ++at) {
+        for (std::size_t i = 0; i < values.size(); ++i) values[i] = 10.0 + static_cast<double>((i * 7) % 5);
+        values[at] = 1.0;
+        double least = 100.0;
+        fold_min(i0, i0 + n, least, [&](std::size_t i) { return values[i]; });
+        INFO("min, from " << i0 << ", " << n << " long, the least at " << at);
+        CHECK(least == 1.0);
+        values[at] = 50.0;
+        double most = 0.0;
+        fold_max(i0, i0 + n, most, [&](std::size_t i) { return values[i]; });
+        INFO("max");
+        CHECK(most == 50.0);
+        values[at] = std::numeric_limits<double>::quiet_NaN();
+        double expected = 12.5;
+        for (std::size_t i = i0; i < i0 + n; ++i)
+          if (i != at) expected = std::min(expected, values[i]);
+        double start = 12.5;
+        fold_min(i0, i0 + n, start, [&](std::size_t i) { return values[i]; });
+        INFO("NaN");
+        CHECK(start == expected);
+      }
+  // an empty range leaves the start as it was
+  double least = 2.0;
+  fold_min(5, 5, least, [](std::size_t) { return 0.0; });
+  CHECK(least == 2.0);
 }
 
 TEST_CASE("summation density and h = eta m / rho on a lattice, Omega against a finite difference",

@@ -595,13 +595,19 @@ class ForcePassOf final : public ForcePass {
   template <class Term, class SumColumn>
   [[gnu::always_inline]] static void end_loop(Term& term, const SumColumn& sums, TermContext& ctx, std::size_t i0,
                                               std::size_t i1) noexcept {
-    for (std::size_t i = i0; i < i1; ++i) term.end(ctx.f, ctx.f.real(i), i, sums[ctx.f.real(i)], ctx);
+    if constexpr (requires { term.end_range(ctx.f, sums, ctx, i0, i1); })
+      term.end_range(ctx.f, sums, ctx, i0, i1);
+    else
+      for (std::size_t i = i0; i < i1; ++i) term.end(ctx.f, ctx.f.real(i), i, sums[ctx.f.real(i)], ctx);
   }
   template <class Term, class SumColumn, class Limit>
   [[gnu::always_inline]] static void limit_loop(const Term& term, const SumColumn& sums, const TermContext& ctx,
                                                 std::size_t m0, std::size_t m1, Limit& acc) noexcept {
     if (!term.has_limit()) return;
-    for (std::size_t i = m0; i < m1; ++i) term.limit(ctx.f, ctx.f.real(i), i, sums[ctx.f.real(i)], ctx, acc);
+    if constexpr (requires { term.limit_range(ctx.f, sums, ctx, m0, m1, acc); })
+      term.limit_range(ctx.f, sums, ctx, m0, m1, acc);
+    else
+      for (std::size_t i = m0; i < m1; ++i) term.limit(ctx.f, ctx.f.real(i), i, sums[ctx.f.real(i)], ctx, acc);
   }
 
   Threads threads_;

@@ -34,11 +34,19 @@ struct CourantCondition : TermBase {
     const double v_sig = pr.f.cs[pr.i] + pr.f.cs[pr.j] - beta * std::min(pr.w_ij, 0.0);
     sum_i.v_sig = sum_j.v_sig = v_sig;
   }
-  void limit(const Fluid& f, std::size_t k, std::size_t i, const Sum& sum, const TermContext& ctx,
-             Limit& acc) const noexcept {
-    acc.h_over_v_sig = std::min(acc.h_over_v_sig, ctx.s.h[i] / sum.v_sig);
-    acc.cs_max = std::max(acc.cs_max, f.cs[k]);
-    acc.h_min = std::min(acc.h_min, ctx.s.h[i]);
+  // Over moving particles [i0, i1), each form folding only what its dt reads.
+  template <class SumColumn>
+  void limit_range(const Fluid& f, const SumColumn& sums, const TermContext& ctx, std::size_t i0, std::size_t i1,
+                   Limit& acc) const noexcept {
+    if (i0 >= i1) return;
+    const double *h = ctx.s.h.data(), *cs = f.cs.data() + f.real(0);
+    const Sum* sum = &sums[f.real(0)];  // sums and cs by real index from here
+    if (sound) {
+      fold_min(i0, i1, acc.h_min, [&](std::size_t i) { return h[i]; });
+      fold_max(i0, i1, acc.cs_max, [&](std::size_t i) { return cs[i]; });
+    } else {
+      fold_min(i0, i1, acc.h_over_v_sig, [&](std::size_t i) { return h[i] / sum[i].v_sig; });
+    }
   }
   double dt(const Limit& acc) const noexcept {
     return sound ? courant * acc.h_min / acc.cs_max : courant * acc.h_over_v_sig;
@@ -54,11 +62,14 @@ struct ForceCondition : TermBase {
     double h_over_a = std::numeric_limits<double>::infinity();
     void merge(const Limit& o) noexcept { h_over_a = std::min(h_over_a, o.h_over_a); }
   };
-  void limit(const Fluid&, std::size_t, std::size_t i, const Sum&, const TermContext& ctx,
-             Limit& acc) const noexcept {
-    // min sqrt(h / |a|) = sqrt(min h / |a|): one root per step
-    const double a = ctx.rates.dv_dt[i];
-    if (factor > 0.0 && a != 0.0) acc.h_over_a = std::min(acc.h_over_a, ctx.s.h[i] / std::abs(a));
+  // min sqrt(h / |a|) = sqrt(min h / |a|): one root per step. a = 0 gives
+  // h / 0 = inf, which moves no minimum, so the loop needs no test.
+  template <class SumColumn>
+  void limit_range(const Fluid&, const SumColumn&, const TermContext& ctx, std::size_t i0, std::size_t i1,
+                   Limit& acc) const noexcept {
+    if (factor <= 0.0) return;
+    const double *h = ctx.s.h.data(), *dv_dt = ctx.rates.dv_dt.data();
+    fold_min(i0, i1, acc.h_over_a, [&](std::size_t i) { return h[i] / std::abs(dv_dt[i]); });
   }
   bool has_limit() const noexcept { return factor > 0.0; }
   double dt(const Limit& acc) const noexcept {

@@ -133,6 +133,11 @@ struct TermBase {
   // A term with its own Input or Sum and no input() or start() gets them
   // value-initialised (see input_of, start_of).
   void pair(const Pair&, const auto&, const auto&, PairForce&, auto&, auto&) const noexcept {}
+  // Per real particle i (extended index k) after the pairs, and over the
+  // moving ones the time-step limit; a term may give instead a loop over a
+  // block's particles [i0, i1), end_range(f, sums, ctx, i0, i1) and
+  // limit_range(f, sums, ctx, i0, i1, acc) with sums by extended index,
+  // which the pass then calls (velocity_divergence.hpp, courant_condition.hpp).
   void end(const Fluid&, std::size_t, std::size_t, const auto&, TermContext&) noexcept {}
   void limit(const Fluid&, std::size_t, std::size_t, const auto&, const TermContext&, auto&) const noexcept {}
   double dt(const auto&) const noexcept { return std::numeric_limits<double>::infinity(); }
@@ -143,6 +148,37 @@ struct TermBase {
   template <class Fn>
   void for_each_array(Fn&&) {}
 };
+
+// least = min(least, value(i)) over i in [i0, i1) (fold_min), or the
+// largest likewise (fold_max), in four lanes so that the loop vectorises:
+// a minimum is exact, so the lanes' order changes no bit, and a NaN value
+// is passed over, as std::min(least, NaN) passes it over.
+template <class Better, class Value>
+[[gnu::always_inline]] inline void fold_lanes(std::size_t i0, std::size_t i1, double& best, Better better,
+                                              Value&& value) noexcept {
+  constexpr std::size_t kLanes = 4;
+  double lane[kLanes];
+  for (double& l : lane) l = best;
+  std::size_t i = i0;
+  for (; i + kLanes <= i1; i += kLanes)
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const double x = value(i + l);
+      lane[l] = better(x, lane[l]) ? x : lane[l];
+    }
+  for (; i < i1; ++i) {
+    const double x = value(i);
+    lane[0] = better(x, lane[0]) ? x : lane[0];
+  }
+  for (const double l : lane) best = better(l, best) ? l : best;
+}
+template <class Value>
+[[gnu::always_inline]] inline void fold_min(std::size_t i0, std::size_t i1, double& least, Value&& value) noexcept {
+  fold_lanes(i0, i1, least, [](double x, double y) { return x < y; }, value);
+}
+template <class Value>
+[[gnu::always_inline]] inline void fold_max(std::size_t i0, std::size_t i1, double& most, Value&& value) noexcept {
+  fold_lanes(i0, i1, most, [](double x, double y) { return x > y; }, value);
+}
 
 template <class Term>
 typename Term::Input input_of(const Term& term, const ParticleState& s, std::size_t i, const Fluid& f,

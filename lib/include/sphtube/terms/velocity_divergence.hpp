@@ -28,10 +28,29 @@ struct VelocityDivergence : TermBase {
     sum_i.sum = pr.f.m[pr.j] * pr.v_ij * pr.grad_i;
     sum_j.sum = pr.f.m[pr.i] * pr.v_ij * pr.grad_j;
   }
-  void end(const Fluid& f, std::size_t k, std::size_t i, const Sum& sum, TermContext& ctx) noexcept {
-    const double div = -sum.sum / (f.omega[k] * f.rho[k]);
-    if (keep) div_v[i] = div;
-    if (h_rate) ctx.rates.dh_dt[i] = ctx.s.h[i] * div;
+  // Over real particles [i0, i1): the two flags tested outside the loop,
+  // and the arrays taken from the block's start, so that it vectorises.
+  template <class SumColumn>
+  void end_range(const Fluid& f, const SumColumn& sums, TermContext& ctx, std::size_t i0, std::size_t i1) noexcept {
+    if (i0 >= i1) return;
+    const std::size_t k0 = f.real(i0), n = i1 - i0;
+    const Sum* sum = &sums[k0];
+    const double *omega = f.omega.data() + k0, *rho = f.rho.data() + k0, *h = ctx.s.h.data() + i0;
+    double* div_out = keep ? div_v.data() + i0 : nullptr;
+    double* dh_dt = h_rate ? ctx.rates.dh_dt.data() + i0 : nullptr;
+    const auto loop = [&]<bool kKeep, bool kRate>() {
+      for (std::size_t b = 0; b < n; ++b) {
+        const double div = -sum[b].sum / (omega[b] * rho[b]);
+        if constexpr (kKeep) div_out[b] = div;
+        if constexpr (kRate) dh_dt[b] = h[b] * div;
+      }
+    };
+    if (keep && h_rate)
+      loop.template operator()<true, true>();
+    else if (keep)
+      loop.template operator()<true, false>();
+    else if (h_rate)
+      loop.template operator()<false, true>();
   }
   void outputs(PassOutputs& out) const noexcept { out.div_v = div_v; }
   template <class Fn>
