@@ -78,9 +78,6 @@ struct Column<T, true> {
   const T& operator[](std::size_t) const noexcept { return value; }
 };
 
-// Particles per block of the pair pass.
-inline constexpr std::size_t kPairBlock = 32;
-
 // The banded blocks have an x86-64-v3 version (four doubles a vector) beside
 // the baseline one (two), chosen when the pass is made, as the density's.
 #if defined(__x86_64__)

@@ -149,6 +149,12 @@ struct TermBase {
   void for_each_array(Fn&&) {}
 };
 
+// Particles per block of the pair pass (force_pass.hpp): its end and limit
+// loops run over a block's particles, and a loop whose count is a constant
+// multiple of the vector's can vectorise at -O2 (GCC 12's very cheap cost
+// model takes no loop that needs a scalar epilogue or a run-time alias check).
+inline constexpr std::size_t kPairBlock = 32;
+
 // least = min(least, value(i)) over i in [i0, i1) (fold_min), or the
 // largest likewise (fold_max), in four lanes so that the loop vectorises:
 // a minimum is exact, so the lanes' order changes no bit, and a NaN value

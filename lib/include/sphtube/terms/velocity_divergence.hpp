@@ -29,7 +29,8 @@ struct VelocityDivergence : TermBase {
     sum_j.sum = pr.f.m[pr.i] * pr.v_ij * pr.grad_j;
   }
   // Over real particles [i0, i1): the two flags tested outside the loop,
-  // and the arrays taken from the block's start, so that it vectorises.
+  // the arrays restrict from the block's start, and a whole block's count a
+  // constant (term.hpp, kPairBlock), so that it vectorises.
   template <class SumColumn>
   void end_range(const Fluid& f, const SumColumn& sums, TermContext& ctx, std::size_t i0, std::size_t i1) noexcept {
     if (i0 >= i1) return;
@@ -39,11 +40,10 @@ struct VelocityDivergence : TermBase {
     double* div_out = keep ? div_v.data() + i0 : nullptr;
     double* dh_dt = h_rate ? ctx.rates.dh_dt.data() + i0 : nullptr;
     const auto loop = [&]<bool kKeep, bool kRate>() {
-      for (std::size_t b = 0; b < n; ++b) {
-        const double div = -sum[b].sum / (omega[b] * rho[b]);
-        if constexpr (kKeep) div_out[b] = div;
-        if constexpr (kRate) dh_dt[b] = h[b] * div;
-      }
+      if (n == kPairBlock)
+        end_loop<kKeep, kRate>(kPairBlock, sum, omega, rho, h, div_out, dh_dt);
+      else
+        end_loop<kKeep, kRate>(n, sum, omega, rho, h, div_out, dh_dt);
     };
     if (keep && h_rate)
       loop.template operator()<true, true>();
@@ -51,6 +51,16 @@ struct VelocityDivergence : TermBase {
       loop.template operator()<true, false>();
     else if (h_rate)
       loop.template operator()<false, true>();
+  }
+  template <bool kKeep, bool kRate>
+  [[gnu::always_inline]] static void end_loop(std::size_t n, const Sum* __restrict sum, const double* __restrict omega,
+                                              const double* __restrict rho, const double* __restrict h,
+                                              double* __restrict div_out, double* __restrict dh_dt) noexcept {
+    for (std::size_t b = 0; b < n; ++b) {
+      const double div = -sum[b].sum / (omega[b] * rho[b]);
+      if constexpr (kKeep) div_out[b] = div;
+      if constexpr (kRate) dh_dt[b] = h[b] * div;
+    }
   }
   void outputs(PassOutputs& out) const noexcept { out.div_v = div_v; }
   template <class Fn>
