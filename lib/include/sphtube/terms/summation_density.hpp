@@ -354,24 +354,30 @@ struct AdaptiveSmoothing {
 #endif
   [[gnu::always_inline]] void first_steps_of(const BlockSums& sums, double* h, double* rho, double* omega,
                                              const double* m, BlockSteps& out) const {
-    BlockSteps local;
-    std::array<double, kDensityBlock> h_new, rho_new, omega_new;
+    constexpr std::size_t c = kByNumber ? 1 : 0;  // the mass density's sums (by number: the second)
+    first_steps_loop(*this, sums.y[0].data(), sums.dy_dh[0].data(), sums.y[c].data(), sums.dy_dh[c].data(), m, h, rho,
+                     omega, out.done.data(), out.h_start.data());
+  }
+  // Every array restrict and the rule a copy of its own: GCC 12's -O2 cost
+  // model vectorises no loop that needs a run-time alias check.
+  [[gnu::always_inline]] static void first_steps_loop(const AdaptiveSmoothing rule, const double* __restrict y_sum,
+                                                      const double* __restrict dy_dh, const double* __restrict rho_sum,
+                                                      const double* __restrict drho_dh, const double* __restrict m,
+                                                      double* __restrict h, double* __restrict rho,
+                                                      double* __restrict omega, double* __restrict done,
+                                                      double* __restrict h_start) noexcept {
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
-      const double y_sum = sums.y[0][b], dy_dh = sums.dy_dh[0][b];
-      const double h1 = newton_step(h[b], kByNumber ? 1.0 : m[b], y_sum, dy_dh);
-      const double dh = h1 - h[b];
-      const double y = y_sum + dy_dh * dh;
-      const double omega1 = 1.0 + h1 / y * dy_dh;
-      h_new[b] = h1;
-      rho_new[b] = kByNumber ? sums.y[1][b] + sums.dy_dh[1][b] * dh : y;
-      omega_new[b] = omega1;
-      local.done[b] = std::abs(dh) < linear_tolerance * h[b] && omega1 > 0.0 ? 1.0 : 0.0;
-      local.h_start[b] = h[b];
+      const double h0 = h[b];
+      const double h1 = rule.newton_step(h0, kByNumber ? 1.0 : m[b], y_sum[b], dy_dh[b]);
+      const double dh = h1 - h0;
+      const double y = y_sum[b] + dy_dh[b] * dh;
+      const double omega1 = 1.0 + h1 / y * dy_dh[b];
+      h[b] = h1;
+      rho[b] = kByNumber ? rho_sum[b] + drho_dh[b] * dh : y;
+      omega[b] = omega1;
+      done[b] = std::abs(dh) < rule.linear_tolerance * h0 && omega1 > 0.0 ? 1.0 : 0.0;
+      h_start[b] = h0;
     }
-    out = local;
-    std::copy(h_new.begin(), h_new.end(), h);
-    std::copy(rho_new.begin(), rho_new.end(), rho);
-    std::copy(omega_new.begin(), omega_new.end(), omega);
   }
 
   // The Newton step of y_sum(h) = eta w / h, w the particle's own weight
