@@ -4,7 +4,7 @@
 # one coefficient or a flipped sign in one contribution. The script applies
 # it to a copy of lib/include (the tree and its build are never touched),
 # compiles the unit tests against the copy, runs each test case, and prints
-# the mutant with the test cases that failed, or SURVIVED. All 82 take
+# the mutant with the test cases that failed, or SURVIVED. All 87 take
 # about 7 minutes (one compile each); exit status 1 if any survives.
 #   scripts/mutate-terms.sh [ID ...]   (default: every mutant)
 # The library's regression scenes are not rerun here: a mutant there needs
@@ -48,9 +48,9 @@ G5|grad_h_force.hpp|s/out\.heat_i = in_i\.pressure_term \* pr\.v_ij/out.heat_i =
 F1|fixed_h_force.hpp|s/out\.force = sum \*/out.force = -sum */|fixed-h force sign
 F2|fixed_h_force.hpp|s/= 0\.5 \* sum/= 1.0 * sum/|fixed-h heat 1/2 -> 1
 F3|fixed_h_force.hpp|s/= 0\.5 \* sum/= -0.5 * sum/|fixed-h heat sign
-D1|velocity_divergence.hpp|s/div_v\[i\] = -sum\.sum/div_v[i] = sum.sum/|div v sign
+D1|velocity_divergence.hpp|s/const double div = -sum\[b\]\.sum/const double div = sum[b].sum/|div v sign
 D2|velocity_divergence.hpp|s/sum_i\.sum = pr\.f\.m/sum_i.sum = 2.0 * pr.f.m/|div v, i's share x 2
-D3|velocity_divergence.hpp|s/ctx\.s\.h\[i\] \* div_v\[i\]/2.0 * ctx.s.h[i] * div_v[i]/|dh/dt x 2
+D3|velocity_divergence.hpp|s/dh_dt\[b\] = h\[b\] \* div;/dh_dt[b] = 2.0 * h[b] * div;/|dh/dt x 2
 D4|velocity_divergence.hpp|s/sum_j\.sum = pr\.f\.m/sum_j.sum = 2.0 * pr.f.m/|div v, j's share x 2
 MM1|morris_monaghan_switch.hpp|s/kDecay = 0\.1;/kDecay = 0.2;/|Morris-Monaghan kDecay x 2
 MM2|morris_monaghan_switch.hpp|s/std::max(-out\.div_v\[i\], 0\.0)/std::max(out.div_v[i], 0.0)/|Morris-Monaghan source sign
@@ -79,6 +79,11 @@ T3|courant_condition.hpp|s/- beta \* std::min/- 2.0 * beta * std::min/|Courant v
 T4|courant_condition.hpp|s/: courant \* acc\.h_over_v_sig/: -courant * acc.h_over_v_sig/|Courant factor sign
 FC1|courant_condition.hpp|s/? factor \* std::sqrt/? 2.0 * factor * std::sqrt/|force condition C_F x 2
 FC2|courant_condition.hpp|s/? factor \* std::sqrt/? -factor * std::sqrt/|force condition sign
+FC3|courant_condition.hpp|s/return h\[i\] \/ std::abs(dv_dt\[i\]);/return h[i] \/ dv_dt[i];/|force condition without abs(a)
+T5|courant_condition.hpp|s/return h\[i\] \/ sum\[i\]\.v_sig;/return h[i] \/ sum[i + 1].v_sig;/|Courant h_i over the next particle's v_sig
+T6|courant_condition.hpp|s/fold_max(i0, i1, acc\.cs_max/fold_min(i0, i1, acc.cs_max/|Courant (sound) least cs for the largest
+L1|term.hpp|s/  for (const double l : lane) best = better(l, best) ? l : best;/  best = lane[0];/|folds: lanes 1 to 3 dropped
+L2|term.hpp|s/  for (; i < i1; ++i) {/  for (; i + 1 < i1; ++i) {/|folds: the tail's last value dropped
 S1|summation_density.hpp|s/1\.0 + h_new \/ rho \* drho_dh/1.0 + 2.0 * h_new \/ rho * drho_dh/|Omega's term x 2
 S2|summation_density.hpp|s/1\.0 + h_new \/ rho/1.0 - h_new \/ rho/|Omega's term sign
 S3|summation_density.hpp|s/const double rho_h = eta \* m/const double rho_h = 2.0 * eta * m/|h = eta m / rho, eta x 2

@@ -742,6 +742,81 @@ TEST_CASE("Courant and force conditions against their formulas", "[unit][terms]"
   }
 }
 
+TEST_CASE("the end and limit loops read each real particle at its extended index", "[unit][terms]") {
+  // Three ghosts, then a whole block of kPairBlock real particles (the
+  // loops' constant count) and five more, called block by block as the
+  // pass calls them. Every value differs from its neighbours', so a sum
+  // or a fluid value read at the real index instead of the extended one
+  // (first_real = 3 apart), or a block's start taken wrongly, shows.
+  constexpr std::size_t kGhosts = 3, kReal = kPairBlock + 5, kMovingFirst = 2, kMovingLast = kReal - 2;
+  std::vector<Particle> ps;
+  for (std::size_t k = 0; k < kGhosts + kReal; ++k) {
+    const auto at = [k](std::size_t mul, std::size_t mod) { return static_cast<double>((k * mul) % mod); };
+    // cs rising with k, so that the largest of a shifted range differs
+    ps.push_back({0.1 * static_cast<double>(k), 0.0, 1.0, 0.5 + 0.01 * at(5, 13), 1.0 + 0.02 * at(3, 7), 1.0, 1.0,
+                  1.0 + 0.01 * static_cast<double>(k), 1.0 + 0.005 * at(2, 9)});
+  }
+  Fluid f = make_fluid(ps);
+  f.layer.first_real = kGhosts;
+  f.layer.n_real = kReal;
+  ParticleState s;
+  s.resize(kReal);
+  Rates rates;
+  rates.resize(kReal);
+  for (std::size_t i = 0; i < kReal; ++i) {
+    s.h[i] = 0.4 + 0.01 * static_cast<double>((i * 4) % 17);
+    rates.dv_dt[i] = static_cast<double>((i * 3) % 8) - 3.0;  // one in eight is 0
+  }
+  std::vector<VelocityDivergence::Sum> div_sums(f.size());
+  std::vector<CourantCondition::Sum> signal(f.size());
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    div_sums[k].sum = 0.1 * static_cast<double>((k * 5) % 9) - 0.4;
+    signal[k].v_sig = 1.0 + 0.1 * static_cast<double>((k * 3) % 7);
+  }
+  TermContext ctx{s, rates, f, kMovingFirst, kMovingLast};
+  const auto by_block = [&](std::size_t first, std::size_t last, auto&& loop) {
+    for (std::size_t i0 = 0; i0 < kReal; i0 += kPairBlock) {
+      const std::size_t i1 = std::min(i0 + kPairBlock, kReal);
+      loop(std::clamp(first, i0, i1), std::clamp(last, i0, i1));
+    }
+  };
+
+  VelocityDivergence div{{}, true, true, {}};
+  div.init(s);
+  by_block(0, kReal, [&](std::size_t i0, std::size_t i1) { div.end_range(f, div_sums, ctx, i0, i1); });
+  for (std::size_t i = 0; i < kReal; ++i) {
+    const std::size_t k = i + kGhosts;
+    const double expected = -div_sums[k].sum / (f.omega[k] * f.rho[k]);
+    INFO("particle " << i);
+    CHECK(div.div_v[i] == expected);
+    CHECK(rates.dh_dt[i] == s.h[i] * expected);
+  }
+
+  double h_over_v_sig = std::numeric_limits<double>::infinity(), h_min = h_over_v_sig, h_over_a = h_over_v_sig;
+  double cs_max = 0.0;
+  for (std::size_t i = kMovingFirst; i < kMovingLast; ++i) {
+    const std::size_t k = i + kGhosts;
+    h_over_v_sig = std::min(h_over_v_sig, s.h[i] / signal[k].v_sig);
+    h_min = std::min(h_min, s.h[i]);
+    cs_max = std::max(cs_max, f.cs[k]);
+    if (rates.dv_dt[i] != 0.0) h_over_a = std::min(h_over_a, s.h[i] / std::abs(rates.dv_dt[i]));
+  }
+  for (const bool sound : {false, true}) {
+    const CourantCondition cc{{}, 0.3, 2.0, sound};
+    CourantCondition::Limit acc;
+    by_block(kMovingFirst, kMovingLast,
+             [&](std::size_t m0, std::size_t m1) { cc.limit_range(f, signal, ctx, m0, m1, acc); });
+    INFO((sound ? "sound" : "signal"));
+    CHECK(cc.dt(acc) == (sound ? 0.3 * h_min / cs_max : 0.3 * h_over_v_sig));
+  }
+  const ForceCondition fc{{}, 0.25};
+  ForceCondition::Limit acc;
+  const std::vector<TermBase::Sum> none(f.size());
+  by_block(kMovingFirst, kMovingLast,
+           [&](std::size_t m0, std::size_t m1) { fc.limit_range(f, none, ctx, m0, m1, acc); });
+  CHECK(fc.dt(acc) == 0.25 * std::sqrt(h_over_a));
+}
+
 TEST_CASE("the conditions' folds: the extreme in any lane and the tail, NaN passed over", "[unit][terms]") {
   // fold_min and fold_max keep four lanes, then a tail of up to three: the
   // extreme put at every place of ranges from 0 to 11 long, from offsets 0

@@ -537,8 +537,8 @@ class ForcePassOf final : public ForcePass {
   // particles the time-step conditions. Block by block, and within a block
   // one loop per term and hook, so that each loop is simple enough to
   // vectorise and a condition that is off (has_limit) costs no loop. The
-  // conditions are folded particle by particle in the same order as one
-  // loop would.
+  // conditions' minima and maxima are exact, so folding them in lanes
+  // (term.hpp, fold_min) or in blocks changes no bit.
   template <std::size_t... I>
   double finish(TermContext& ctx, std::index_sequence<I...>) {
     const std::size_t n = ctx.s.size();

@@ -63,7 +63,7 @@ struct ForceCondition : TermBase {
     void merge(const Limit& o) noexcept { h_over_a = std::min(h_over_a, o.h_over_a); }
   };
   // min sqrt(h / |a|) = sqrt(min h / |a|): one root per step. a = 0 gives
-  // h / 0 = inf, which moves no minimum, so the loop needs no test.
+  // h / 0 = inf (h > 0), which moves no minimum, so the loop needs no test.
   template <class SumColumn>
   void limit_range(const Fluid&, const SumColumn&, const TermContext& ctx, std::size_t i0, std::size_t i1,
                    Limit& acc) const noexcept {

@@ -16,6 +16,8 @@
 //   limit(f, k, i, sum, ctx, acc), dt(acc)
 //                              its time-step condition, folded over the
 //                              moving particles (has_limit() false: none)
+//   end_range, limit_range     instead of end and limit: loops over a
+//                              block's particles, which can vectorise
 //   outputs(out)               what it leaves per real particle for the
 //                              viscosity switches (alpha_switch.hpp)
 // A term without one of them inherits TermBase's empty one. Sum::merge adds
@@ -134,10 +136,11 @@ struct TermBase {
   // value-initialised (see input_of, start_of).
   void pair(const Pair&, const auto&, const auto&, PairForce&, auto&, auto&) const noexcept {}
   // Per real particle i (extended index k) after the pairs, and over the
-  // moving ones the time-step limit; a term may give instead a loop over a
-  // block's particles [i0, i1), end_range(f, sums, ctx, i0, i1) and
-  // limit_range(f, sums, ctx, i0, i1, acc) with sums by extended index,
-  // which the pass then calls (velocity_divergence.hpp, courant_condition.hpp).
+  // moving ones the time-step limit. A term may give instead loops over a
+  // block's real particles, end_range(f, sums, ctx, i0, i1), and over its
+  // moving ones, limit_range(f, sums, ctx, m0, m1, acc), with sums by
+  // extended index, which the pass then calls (velocity_divergence.hpp,
+  // courant_condition.hpp).
   void end(const Fluid&, std::size_t, std::size_t, const auto&, TermContext&) noexcept {}
   void limit(const Fluid&, std::size_t, std::size_t, const auto&, const TermContext&, auto&) const noexcept {}
   double dt(const auto&) const noexcept { return std::numeric_limits<double>::infinity(); }
@@ -157,8 +160,9 @@ inline constexpr std::size_t kPairBlock = 32;
 
 // least = min(least, value(i)) over i in [i0, i1) (fold_min), or the
 // largest likewise (fold_max), in four lanes so that the loop vectorises:
-// a minimum is exact, so the lanes' order changes no bit, and a NaN value
-// is passed over, as std::min(least, NaN) passes it over.
+// a minimum is exact, so the lanes' order changes no bit (but for which
+// zero wins a tie of -0 and +0), and a NaN value is passed over, as
+// std::min(least, NaN) passes it over.
 template <class Better, class Value>
 [[gnu::always_inline]] inline void fold_lanes(std::size_t i0, std::size_t i1, double& best, Better better,
                                               Value&& value) noexcept {
