@@ -100,7 +100,12 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
         // the first steps written straight into the state; the ones not
         // final solved on from their start
         if (banded) smoothing_.first_steps(sums, &s_.h[i0], &s_.rho[i0], &s_.omega[i0], &s_.m[i0], steps);
-        for (std::size_t i = i0; i < i1; ++i) {
+        // a block whose every first step was final (most of them) has
+        // nothing to solve on
+        bool all_final = banded;
+        if (banded)
+          for (std::size_t b = 0; b < kB; ++b) all_final &= steps.done[b] != 0.0;
+        for (std::size_t i = all_final ? i1 : i0; i < i1; ++i) {
           const std::size_t k = fluid_.real(i), b = i - i0;
           if (banded && steps.done[b] != 0.0) continue;
           const DensityResult d = banded ? smoothing_.solve(fluid_, k, steps.h_start[b], s_.m[i], sums.at(b))
@@ -113,7 +118,7 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
           s_.rho[i] = d.rho;
           s_.omega[i] = d.omega;
         }
-        for (std::size_t i = i0; i < i1; ++i) r.h_max = std::max(r.h_max, s_.h[i]);
+        fold_max(i0, i1, r.h_max, [&](std::size_t i) { return s_.h[i]; });  // as std::max folds, in lanes
       },
       [](Result a, Result b) { return Result{std::max(a.h_max, b.h_max), std::min(a.failed, b.failed)}; });
   if (result.failed != kNoParticle)
