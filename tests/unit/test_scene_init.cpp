@@ -13,6 +13,8 @@
 #include "sphtube/init.hpp"
 #include "sphtube/kernel.hpp"
 #include "sphtube/scene.hpp"
+#include "sphtube/simulation.hpp"
+#include "sphtube/state.hpp"
 
 using namespace sphtube;
 
@@ -200,6 +202,44 @@ TEST_CASE("a kernel support over half the periodic box is an error, found from e
   };
   CHECK_NOTHROW(make_initial_snapshot(load("12")));
   CHECK_THROWS_WITH(make_initial_snapshot(load("20")), Catch::Contains("exceeds half the periodic box"));
+}
+
+TEST_CASE("a run from converged gas finds a support over half the periodic box", "[unit][init]") {
+  // Uniform gas of 64 particles at h = eta dx, its summation density: the
+  // M4 sum over a periodic lattice is 1 / dx to round-off when h / dx is a
+  // whole number (the Fourier transform of the cubic B-spline vanishes at
+  // every harmonic of the lattice). Every first Newton step of the banded
+  // sums is then final, and the largest h must still count those blocks
+  // (leaving the blocks with every first step final out of it passed every
+  // other test, on x86-64-v3 where the banded sums run; the init test above
+  // starts from a placement whose first steps are not all final).
+  const auto prepared = [](const char* eta) {
+    const Scene scene = Scene::load("sound-wave", {"particles.n=64", std::string("sph.eta=") + eta});
+    const auto& p = scene.params();
+    const std::size_t n = 64;
+    const double dx = 1.0 / static_cast<double>(n);
+    ParticleState s;
+    s.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      s.x[i] = (static_cast<double>(i) + 0.5) * dx;
+      s.v[i] = 0.0;
+      s.m[i] = p.left.rho * dx;
+      s.h[i] = p.eta * dx;
+      s.rho[i] = p.left.rho;
+      s.u[i] = p.left.p / ((p.gamma - 1.0) * p.left.rho);
+      s.p[i] = p.left.p;
+      s.cs[i] = std::sqrt(p.gamma * p.left.p / p.left.rho);
+      s.omega[i] = 1.0;
+    }
+    auto sim = make_simulation(scene, s, 0.0, 0, ThreadSetting(1, true));
+    sim->prepare();
+    return sim;
+  };
+  // support 2 eta / 64: 0.375 at eta 12, 0.625 at eta 20
+  const auto fine = prepared("12");
+  const auto& s = fine->state();
+  for (std::size_t i = 0; i < s.size(); ++i) CHECK(s.rho[i] == Approx(1.0).epsilon(1e-12));
+  CHECK_THROWS_WITH(prepared("20"), Catch::Contains("exceeds half the periodic box"));
 }
 
 TEST_CASE("the new scenes' uniform regions have the intended summation density to 1e-5", "[unit][init]") {
