@@ -78,6 +78,16 @@ struct Column<T, true> {
   const T& operator[](std::size_t) const noexcept { return value; }
 };
 
+// Whether a term names an end_range or limit_range (a template over the
+// sums' column, or not), whatever its parameters: the pass then requires
+// that it take the pass's arguments (end_loop, limit_loop).
+template <class Term, class SumColumn>
+concept declares_end_range =
+    requires { &Term::template end_range<SumColumn>; } || requires { &Term::end_range; };
+template <class Term, class SumColumn>
+concept declares_limit_range =
+    requires { &Term::template limit_range<SumColumn>; } || requires { &Term::limit_range; };
+
 // The banded blocks have an x86-64-v3 version (four doubles a vector) beside
 // the baseline one (two), chosen when the pass is made, as the density's.
 #if defined(__x86_64__)
@@ -592,6 +602,10 @@ class ForcePassOf final : public ForcePass {
   template <class Term, class SumColumn>
   [[gnu::always_inline]] static void end_loop(Term& term, const SumColumn& sums, TermContext& ctx, std::size_t i0,
                                               std::size_t i1) noexcept {
+    // a term that names an end_range whose signature the call does not
+    // match would fall back to end() in silence (TermBase's: nothing)
+    static_assert(!declares_end_range<Term, SumColumn> || requires { term.end_range(ctx.f, sums, ctx, i0, i1); },
+                  "end_range(f, sums, ctx, i0, i1) does not take the pass's arguments");
     if constexpr (requires { term.end_range(ctx.f, sums, ctx, i0, i1); })
       term.end_range(ctx.f, sums, ctx, i0, i1);
     else
@@ -600,6 +614,9 @@ class ForcePassOf final : public ForcePass {
   template <class Term, class SumColumn, class Limit>
   [[gnu::always_inline]] static void limit_loop(const Term& term, const SumColumn& sums, const TermContext& ctx,
                                                 std::size_t m0, std::size_t m1, Limit& acc) noexcept {
+    static_assert(!declares_limit_range<Term, SumColumn> ||
+                      requires { term.limit_range(ctx.f, sums, ctx, m0, m1, acc); },
+                  "limit_range(f, sums, ctx, m0, m1, acc) does not take the pass's arguments");
     if (!term.has_limit()) return;
     if constexpr (requires { term.limit_range(ctx.f, sums, ctx, m0, m1, acc); })
       term.limit_range(ctx.f, sums, ctx, m0, m1, acc);
