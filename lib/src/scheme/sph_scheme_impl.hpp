@@ -105,19 +105,20 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
         bool all_final = banded;
         if (banded)
           for (std::size_t b = 0; b < kB; ++b) all_final &= steps.done[b] != 0.0;
-        for (std::size_t i = all_final ? i1 : i0; i < i1; ++i) {
-          const std::size_t k = fluid_.real(i), b = i - i0;
-          if (banded && steps.done[b] != 0.0) continue;
-          const DensityResult d = banded ? smoothing_.solve(fluid_, k, steps.h_start[b], s_.m[i], sums.at(b))
-                                         : smoothing_.solve(fluid_, k, s_.h[i], s_.m[i]);
-          if (!d.ok) {
-            r.failed = std::min(r.failed, i);  // the run fails: h_max below does not matter
-            continue;
+        if (!all_final)
+          for (std::size_t i = i0; i < i1; ++i) {
+            const std::size_t k = fluid_.real(i), b = i - i0;
+            if (banded && steps.done[b] != 0.0) continue;
+            const DensityResult d = banded ? smoothing_.solve(fluid_, k, steps.h_start[b], s_.m[i], sums.at(b))
+                                           : smoothing_.solve(fluid_, k, s_.h[i], s_.m[i]);
+            if (!d.ok) {
+              r.failed = std::min(r.failed, i);  // the run fails: h_max below does not matter
+              continue;
+            }
+            s_.h[i] = d.h;
+            s_.rho[i] = d.rho;
+            s_.omega[i] = d.omega;
           }
-          s_.h[i] = d.h;
-          s_.rho[i] = d.rho;
-          s_.omega[i] = d.omega;
-        }
         fold_max(i0, i1, r.h_max, [&](std::size_t i) { return s_.h[i]; });  // as std::max folds, in lanes
       },
       [](Result a, Result b) { return Result{std::max(a.h_max, b.h_max), std::min(a.failed, b.failed)}; });

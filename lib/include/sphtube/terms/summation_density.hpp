@@ -331,12 +331,10 @@ struct AdaptiveSmoothing {
   // solve()'s first Newton step for a whole block from its sums, with the
   // same expressions, so the same bits, written into the block's h, rho
   // and Omega; out.done[b] = 0 where solve() must go on (or fail) from
-  // out.h_start[b]. Vectorised, and in two versions like block_sums. (Into
-  // local arrays, copied out after: else GCC at -O2 does not vectorise a
-  // loop that needs a run-time check that the outputs overlap none of the
-  // inputs; restrict pointers were not enough. Every lane is stored, final
+  // out.h_start[b]. Vectorised, and in two versions like block_sums
+  // (first_steps_loop says what that takes). Every lane is stored, final
   // or not: a store under a condition GCC makes a branch, and then it does
-  // not vectorise the loop.)
+  // not vectorise the loop.
 #if SPHTUBE_BANDED_DENSITY
   [[gnu::target("default")]] void first_steps(const BlockSums& sums, double* h, double* rho, double* omega,
                                               const double* m, BlockSteps& out) const {
