@@ -106,12 +106,15 @@ void check_first_steps(const Rule& rule, const Fluid& f, bool expect_further) {
     rho.fill(-7.0);
     omega.fill(-7.0);
     BlockSteps steps;
-    rule.first_steps(sums, h.data(), rho.data(), omega.data(), &f.m[k0], steps);
+    const double* m = &f.m[k0];
+    const bool all_final = rule.first_steps(sums, h.data(), rho.data(), omega.data(), m, steps);
+    std::size_t block_further = 0;
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
       const std::size_t k = k0 + b;
       const DensityResult want = rule.solve(f, k, f.h[k], f.m[k]);
       const bool done = steps.done[b] != 0.0;
       (done ? final_steps : further) += 1;
+      block_further += !done;
       INFO("particle " << k << ", final " << done);
       CHECK(steps.h_start[b] == f.h[k]);
       const DensityResult got = done ? DensityResult{h[b], rho[b], omega[b], true}
@@ -121,6 +124,23 @@ void check_first_steps(const Rule& rule, const Fluid& f, bool expect_further) {
       CHECK(got.rho == want.rho);
       CHECK(got.omega == want.omega);
     }
+    // what compute_density reads to skip a block
+    CHECK(all_final == (block_further == 0));
+    // both folds (x86-64-v3's in the loop, the baseline's after it) give
+    // the same, whichever this machine dispatches to
+    if constexpr (requires { rule.template first_steps_of<true>(sums, h.data(), rho.data(), omega.data(), m, steps); })
+      for (const bool in_loop : {false, true}) {
+        std::array<double, kDensityBlock> h2;
+        std::copy_n(&f.h[k0], kDensityBlock, h2.begin());
+        std::array<double, kDensityBlock> rho2, omega2;
+        BlockSteps steps2;
+        const bool all2 =
+            in_loop ? rule.template first_steps_of<true>(sums, h2.data(), rho2.data(), omega2.data(), m, steps2)
+                    : rule.template first_steps_of<false>(sums, h2.data(), rho2.data(), omega2.data(), m, steps2);
+        CHECK(all2 == all_final);
+        CHECK(steps2.done == steps.done);
+        CHECK(h2 == h);
+      }
   }
   CHECK(final_steps > 0);
   CHECK((further > 0) == expect_further);
@@ -140,6 +160,8 @@ void check_both() {
   check_first_steps(AdaptiveSmoothing<Kernel, false>{Kernel::kEtaDefault, 0.05}, smooth, true);
   check_first_steps(AdaptiveSmoothing<Kernel, true>{Kernel::kEtaDefault, 0.05}, smooth, true);
   check_first_steps(FixedSmoothing<Kernel>{}, smooth, false);
+  // a tolerance that takes every first step: every block all final
+  check_first_steps(AdaptiveSmoothing<Kernel, false>{Kernel::kEtaDefault, 0.5}, smooth, false);
 }
 
 }  // namespace

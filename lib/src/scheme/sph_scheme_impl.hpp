@@ -98,13 +98,10 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
         BlockSteps steps;
         const bool banded = i1 - i0 == kB && Smoothing::Base::block_sums(fluid_, fluid_.real(i0), &s_.h[i0], sums);
         // the first steps written straight into the state; the ones not
-        // final solved on from their start
-        if (banded) smoothing_.first_steps(sums, &s_.h[i0], &s_.rho[i0], &s_.omega[i0], &s_.m[i0], steps);
-        // a block whose every first step was final (most of them) has
-        // nothing to solve on
-        bool all_final = banded;
-        if (banded)
-          for (std::size_t b = 0; b < kB; ++b) all_final &= steps.done[b] != 0.0;
+        // final solved on from their start, and a block whose every first
+        // step was final (most of them) has nothing to solve on
+        const bool all_final =
+            banded && smoothing_.first_steps(sums, &s_.h[i0], &s_.rho[i0], &s_.omega[i0], &s_.m[i0], steps);
         if (!all_final)
           for (std::size_t i = i0; i < i1; ++i) {
             const std::size_t k = fluid_.real(i), b = i - i0;

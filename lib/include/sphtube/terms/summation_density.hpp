@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <utility>
 
@@ -243,7 +244,8 @@ struct SmoothingSums {
 // = 1: the step within the tolerance, Omega > 0) and which not (0:
 // solve() goes on from the particle's sums at h_start[b], the h the step
 // started from). first_steps writes every particle's step into the
-// block's h, rho and Omega, final or not.
+// block's h, rho and Omega, final or not, and returns whether every one
+// was final.
 struct BlockSteps {
   std::array<double, kDensityBlock> done, h_start;
 };
@@ -264,7 +266,7 @@ struct FixedSmoothing {
   }
   // A block's results from its sums (AdaptiveSmoothing::first_steps): all
   // final, h as it was.
-  void first_steps(const BlockSums& sums, const double* h, double* __restrict rho, double* __restrict omega,
+  bool first_steps(const BlockSums& sums, const double* h, double* __restrict rho, double* __restrict omega,
                    const double*, BlockSteps& out) const {
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
       rho[b] = sums.y[0][b];
@@ -272,6 +274,7 @@ struct FixedSmoothing {
       out.done[b] = 1.0;
       out.h_start[b] = h[b];
     }
+    return true;
   }
 };
 
@@ -336,34 +339,43 @@ struct AdaptiveSmoothing {
   // or not: a store under a condition GCC makes a branch, and then it does
   // not vectorise the loop.
 #if SPHTUBE_BANDED_DENSITY
-  [[gnu::target("default")]] void first_steps(const BlockSums& sums, double* h, double* rho, double* omega,
+  [[gnu::target("default")]] bool first_steps(const BlockSums& sums, double* h, double* rho, double* omega,
                                               const double* m, BlockSteps& out) const {
-    first_steps_of(sums, h, rho, omega, m, out);
+    return first_steps_of<false>(sums, h, rho, omega, m, out);
   }
-  [[gnu::target("arch=x86-64-v3")]] void first_steps(const BlockSums& sums, double* h, double* rho, double* omega,
+  [[gnu::target("arch=x86-64-v3")]] bool first_steps(const BlockSums& sums, double* h, double* rho, double* omega,
                                                      const double* m, BlockSteps& out) const {
-    first_steps_of(sums, h, rho, omega, m, out);
+    return first_steps_of<true>(sums, h, rho, omega, m, out);
   }
 #else
-  void first_steps(const BlockSums& sums, double* h, double* rho, double* omega, const double* m,
+  bool first_steps(const BlockSums& sums, double* h, double* rho, double* omega, const double* m,
                    BlockSteps& out) const {
-    first_steps_of(sums, h, rho, omega, m, out);
+    return first_steps_of<false>(sums, h, rho, omega, m, out);
   }
 #endif
-  [[gnu::always_inline]] void first_steps_of(const BlockSums& sums, double* h, double* rho, double* omega,
+  template <bool kFoldInLoop>
+  [[gnu::always_inline]] bool first_steps_of(const BlockSums& sums, double* h, double* rho, double* omega,
                                              const double* m, BlockSteps& out) const {
     constexpr std::size_t c = kByNumber ? 1 : 0;  // the mass density's sums (by number: the second)
-    first_steps_loop(*this, sums.y[0].data(), sums.dy_dh[0].data(), sums.y[c].data(), sums.dy_dh[c].data(), m, h, rho,
-                     omega, out.done.data(), out.h_start.data());
+    return first_steps_loop<kFoldInLoop>(*this, sums.y[0].data(), sums.dy_dh[0].data(), sums.y[c].data(),
+                                         sums.dy_dh[c].data(), m, h, rho, omega, out.done.data(), out.h_start.data());
   }
   // Every array restrict and the rule a copy of its own: GCC 12's -O2 cost
-  // model vectorises no loop that needs a run-time alias check.
-  [[gnu::always_inline]] static void first_steps_loop(const AdaptiveSmoothing rule, const double* __restrict y_sum,
+  // model vectorises no loop that needs a run-time alias check. Whether
+  // every step was final: on x86-64-v3 (kFoldInLoop) an AND of the
+  // comparisons as 64-bit words in the loop, which vectorises there; a
+  // loop over done after it cost 7 instructions per particle-step (Sod,
+  // n = 1800). On the baseline GCC 12 vectorises no such word (SSE2), and
+  // the fold in the loop would keep the loop from vectorising, so it
+  // folds after.
+  template <bool kFoldInLoop>
+  [[gnu::always_inline]] static bool first_steps_loop(const AdaptiveSmoothing rule, const double* __restrict y_sum,
                                                       const double* __restrict dy_dh, const double* __restrict rho_sum,
                                                       const double* __restrict drho_dh, const double* __restrict m,
                                                       double* __restrict h, double* __restrict rho,
                                                       double* __restrict omega, double* __restrict done,
                                                       double* __restrict h_start) noexcept {
+    std::uint64_t final_bits = ~std::uint64_t{0};
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
       const double h0 = h[b];
       const double h1 = rule.newton_step(h0, kByNumber ? 1.0 : m[b], y_sum[b], dy_dh[b]);
@@ -373,9 +385,18 @@ struct AdaptiveSmoothing {
       h[b] = h1;
       rho[b] = kByNumber ? rho_sum[b] + drho_dh[b] * dh : y;
       omega[b] = omega1;
-      done[b] = std::abs(dh) < rule.linear_tolerance * h0 && omega1 > 0.0 ? 1.0 : 0.0;
+      if constexpr (kFoldInLoop) {
+        const std::uint64_t final_step = (std::abs(dh) < rule.linear_tolerance * h0) & (omega1 > 0.0);
+        done[b] = final_step ? 1.0 : 0.0;
+        final_bits &= final_step;
+      } else {
+        done[b] = std::abs(dh) < rule.linear_tolerance * h0 && omega1 > 0.0 ? 1.0 : 0.0;
+      }
       h_start[b] = h0;
     }
+    if constexpr (!kFoldInLoop)
+      for (std::size_t b = 0; b < kDensityBlock; ++b) final_bits &= done[b] != 0.0;
+    return final_bits != 0;
   }
 
   // The Newton step of y_sum(h) = eta w / h, w the particle's own weight
