@@ -126,21 +126,6 @@ void check_first_steps(const Rule& rule, const Fluid& f, bool expect_further) {
     }
     // what compute_density reads to skip a block
     CHECK(all_final == (block_further == 0));
-    // both folds (x86-64-v3's in the loop, the baseline's after it) give
-    // the same, whichever this machine dispatches to
-    if constexpr (requires { rule.template first_steps_of<true>(sums, h.data(), rho.data(), omega.data(), m, steps); })
-      for (const bool in_loop : {false, true}) {
-        std::array<double, kDensityBlock> h2;
-        std::copy_n(&f.h[k0], kDensityBlock, h2.begin());
-        std::array<double, kDensityBlock> rho2, omega2;
-        BlockSteps steps2;
-        const bool all2 =
-            in_loop ? rule.template first_steps_of<true>(sums, h2.data(), rho2.data(), omega2.data(), m, steps2)
-                    : rule.template first_steps_of<false>(sums, h2.data(), rho2.data(), omega2.data(), m, steps2);
-        CHECK(all2 == all_final);
-        CHECK(steps2.done == steps.done);
-        CHECK(h2 == h);
-      }
   }
   CHECK(final_steps > 0);
   CHECK((further > 0) == expect_further);

@@ -235,6 +235,9 @@ TEST_CASE("a run from converged gas finds a support over half the periodic box",
     sim->prepare();
     return sim;
   };
+#if defined(__x86_64__)
+  if (!__builtin_cpu_supports("x86-64-v3")) WARN("not x86-64-v3: no banded sums, so no block is all final here");
+#endif
   // support 2 eta / 64: 0.375 at eta 12, 0.625 at eta 20
   const auto fine = prepared("12");
   const auto& s = fine->state();

@@ -853,14 +853,19 @@ TEST_CASE("the conditions' folds: the extreme in any lane and the tail, NaN pass
   for (std::size_t i0 : {1, 4})
     for (std::size_t n = 1; n <= 9; ++n) {
       for (std::size_t i = 0; i < values.size(); ++i) values[i] = 10.0 + static_cast<double>((i * 7) % 5);
+      double want_low = 100.0, want_high = 0.0;
+      for (std::size_t i = i0; i < i0 + n; ++i) {
+        want_low = std::min(want_low, values[i]);
+        want_high = std::max(want_high, values[i]);
+      }
       values[i0 - 1] = values[i0 + n] = 1.0;
       double low = 100.0, high = 0.0;
       fold_min(i0, i0 + n, low, [&](std::size_t i) { return values[i]; });
       values[i0 - 1] = values[i0 + n] = 50.0;
       fold_max(i0, i0 + n, high, [&](std::size_t i) { return values[i]; });
       INFO("from " << i0 << ", " << n << " long");
-      CHECK(low >= 10.0);
-      CHECK(high <= 14.0);
+      CHECK(low == want_low);
+      CHECK(high == want_high);
     }
 }
 

@@ -78,9 +78,10 @@ struct Column<T, true> {
   const T& operator[](std::size_t) const noexcept { return value; }
 };
 
-// Whether a term names an end_range or limit_range (a template over the
-// sums' column, or not), whatever its parameters: the pass then requires
-// that it take the pass's arguments (end_loop, limit_loop).
+// Whether a term names an end_range or limit_range, as a template over
+// the sums' column alone or as one function that is no template: the pass
+// then requires that it take the pass's arguments (end_loop, limit_loop).
+// (An overloaded one, or a template of other parameters, it does not see.)
 template <class Term, class SumColumn>
 concept declares_end_range =
     requires { &Term::template end_range<SumColumn>; } || requires { &Term::end_range; };

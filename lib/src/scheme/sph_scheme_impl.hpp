@@ -100,8 +100,8 @@ double SphScheme<Kernel, Smoothing>::compute_density() {
         // the first steps written straight into the state; the ones not
         // final solved on from their start, and a block whose every first
         // step was final (most of them) has nothing to solve on
-        const bool all_final =
-            banded && smoothing_.first_steps(sums, &s_.h[i0], &s_.rho[i0], &s_.omega[i0], &s_.m[i0], steps);
+        bool all_final = false;
+        if (banded) all_final = smoothing_.first_steps(sums, &s_.h[i0], &s_.rho[i0], &s_.omega[i0], &s_.m[i0], steps);
         if (!all_final)
           for (std::size_t i = i0; i < i1; ++i) {
             const std::size_t k = fluid_.real(i), b = i - i0;

@@ -266,8 +266,8 @@ struct FixedSmoothing {
   }
   // A block's results from its sums (AdaptiveSmoothing::first_steps): all
   // final, h as it was.
-  bool first_steps(const BlockSums& sums, const double* h, double* __restrict rho, double* __restrict omega,
-                   const double*, BlockSteps& out) const {
+  [[nodiscard]] bool first_steps(const BlockSums& sums, const double* h, double* __restrict rho,
+                                 double* __restrict omega, const double*, BlockSteps& out) const {
     for (std::size_t b = 0; b < kDensityBlock; ++b) {
       rho[b] = sums.y[0][b];
       omega[b] = 1.0;
@@ -339,36 +339,34 @@ struct AdaptiveSmoothing {
   // or not: a store under a condition GCC makes a branch, and then it does
   // not vectorise the loop.
 #if SPHTUBE_BANDED_DENSITY
-  [[gnu::target("default")]] bool first_steps(const BlockSums& sums, double* h, double* rho, double* omega,
-                                              const double* m, BlockSteps& out) const {
-    return first_steps_of<false>(sums, h, rho, omega, m, out);
+  // (block_sums' default version gives no sums, so the scheme calls only
+  // the v3 one; the default serves the tests and multiversioning.)
+  [[gnu::target("default"), nodiscard]] bool first_steps(const BlockSums& sums, double* h, double* rho,
+                                                         double* omega, const double* m, BlockSteps& out) const {
+    return first_steps_of(sums, h, rho, omega, m, out);
   }
-  [[gnu::target("arch=x86-64-v3")]] bool first_steps(const BlockSums& sums, double* h, double* rho, double* omega,
-                                                     const double* m, BlockSteps& out) const {
-    return first_steps_of<true>(sums, h, rho, omega, m, out);
+  [[gnu::target("arch=x86-64-v3"), nodiscard]] bool first_steps(const BlockSums& sums, double* h, double* rho,
+                                                                double* omega, const double* m,
+                                                                BlockSteps& out) const {
+    return first_steps_of(sums, h, rho, omega, m, out);
   }
 #else
-  bool first_steps(const BlockSums& sums, double* h, double* rho, double* omega, const double* m,
-                   BlockSteps& out) const {
-    return first_steps_of<false>(sums, h, rho, omega, m, out);
+  [[nodiscard]] bool first_steps(const BlockSums& sums, double* h, double* rho, double* omega, const double* m,
+                                 BlockSteps& out) const {
+    return first_steps_of(sums, h, rho, omega, m, out);
   }
 #endif
-  template <bool kFoldInLoop>
   [[gnu::always_inline]] bool first_steps_of(const BlockSums& sums, double* h, double* rho, double* omega,
                                              const double* m, BlockSteps& out) const {
     constexpr std::size_t c = kByNumber ? 1 : 0;  // the mass density's sums (by number: the second)
-    return first_steps_loop<kFoldInLoop>(*this, sums.y[0].data(), sums.dy_dh[0].data(), sums.y[c].data(),
+    return first_steps_loop(*this, sums.y[0].data(), sums.dy_dh[0].data(), sums.y[c].data(),
                                          sums.dy_dh[c].data(), m, h, rho, omega, out.done.data(), out.h_start.data());
   }
   // Every array restrict and the rule a copy of its own: GCC 12's -O2 cost
   // model vectorises no loop that needs a run-time alias check. Whether
-  // every step was final: on x86-64-v3 (kFoldInLoop) an AND of the
-  // comparisons as 64-bit words in the loop, which vectorises there; a
-  // loop over done after it cost 7 instructions per particle-step (Sod,
-  // n = 1800). On the baseline GCC 12 vectorises no such word (SSE2), and
-  // the fold in the loop would keep the loop from vectorising, so it
-  // folds after.
-  template <bool kFoldInLoop>
+  // every step was final is an AND of the comparisons as 64-bit words in
+  // the loop, which vectorises on x86-64-v3 (on the baseline, SSE2, GCC 12
+  // vectorises no such word, and the loop stays scalar there).
   [[gnu::always_inline]] static bool first_steps_loop(const AdaptiveSmoothing rule, const double* __restrict y_sum,
                                                       const double* __restrict dy_dh, const double* __restrict rho_sum,
                                                       const double* __restrict drho_dh, const double* __restrict m,
@@ -385,17 +383,11 @@ struct AdaptiveSmoothing {
       h[b] = h1;
       rho[b] = kByNumber ? rho_sum[b] + drho_dh[b] * dh : y;
       omega[b] = omega1;
-      if constexpr (kFoldInLoop) {
-        const std::uint64_t final_step = (std::abs(dh) < rule.linear_tolerance * h0) & (omega1 > 0.0);
-        done[b] = final_step ? 1.0 : 0.0;
-        final_bits &= final_step;
-      } else {
-        done[b] = std::abs(dh) < rule.linear_tolerance * h0 && omega1 > 0.0 ? 1.0 : 0.0;
-      }
+      const std::uint64_t final_step = (std::abs(dh) < rule.linear_tolerance * h0) & (omega1 > 0.0);
+      done[b] = final_step ? 1.0 : 0.0;
+      final_bits &= final_step;
       h_start[b] = h0;
     }
-    if constexpr (!kFoldInLoop)
-      for (std::size_t b = 0; b < kDensityBlock; ++b) final_bits &= done[b] != 0.0;
     return final_bits != 0;
   }
 
