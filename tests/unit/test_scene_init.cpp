@@ -8,6 +8,7 @@
 #include <iterator>
 #include <string>
 
+#include "sphtube/eos.hpp"
 #include "sphtube/error.hpp"
 #include "sphtube/ini.hpp"
 #include "sphtube/init.hpp"
@@ -216,6 +217,7 @@ TEST_CASE("a run from converged gas finds a support over half the periodic box",
   const auto prepared = [](const char* eta) {
     const Scene scene = Scene::load("sound-wave", {"particles.n=64", std::string("sph.eta=") + eta});
     const auto& p = scene.params();
+    const IdealGas gas{p.gamma};
     const std::size_t n = 64;
     const double dx = 1.0 / static_cast<double>(n);
     ParticleState s;
@@ -226,9 +228,9 @@ TEST_CASE("a run from converged gas finds a support over half the periodic box",
       s.m[i] = p.left.rho * dx;
       s.h[i] = p.eta * dx;
       s.rho[i] = p.left.rho;
-      s.u[i] = p.left.p / ((p.gamma - 1.0) * p.left.rho);
+      s.u[i] = gas.internal_energy(p.left.rho, p.left.p);
       s.p[i] = p.left.p;
-      s.cs[i] = std::sqrt(p.gamma * p.left.p / p.left.rho);
+      s.cs[i] = gas.sound_speed(p.left.rho, p.left.p);
       s.omega[i] = 1.0;
     }
     auto sim = make_simulation(scene, s, 0.0, 0, ThreadSetting(1, true));

@@ -605,9 +605,10 @@ class ForcePassOf final : public ForcePass {
                                               std::size_t i1) noexcept {
     // a term that names an end_range whose signature the call does not
     // match would fall back to end() in silence (TermBase's: nothing)
-    static_assert(!declares_end_range<Term, SumColumn> || requires { term.end_range(ctx.f, sums, ctx, i0, i1); },
+    constexpr bool takes = requires { term.end_range(ctx.f, sums, ctx, i0, i1); };
+    static_assert(!declares_end_range<Term, SumColumn> || takes,
                   "end_range(f, sums, ctx, i0, i1) does not take the pass's arguments");
-    if constexpr (requires { term.end_range(ctx.f, sums, ctx, i0, i1); })
+    if constexpr (takes)
       term.end_range(ctx.f, sums, ctx, i0, i1);
     else
       for (std::size_t i = i0; i < i1; ++i) term.end(ctx.f, ctx.f.real(i), i, sums[ctx.f.real(i)], ctx);
@@ -615,11 +616,11 @@ class ForcePassOf final : public ForcePass {
   template <class Term, class SumColumn, class Limit>
   [[gnu::always_inline]] static void limit_loop(const Term& term, const SumColumn& sums, const TermContext& ctx,
                                                 std::size_t m0, std::size_t m1, Limit& acc) noexcept {
-    static_assert(!declares_limit_range<Term, SumColumn> ||
-                      requires { term.limit_range(ctx.f, sums, ctx, m0, m1, acc); },
+    constexpr bool takes = requires { term.limit_range(ctx.f, sums, ctx, m0, m1, acc); };
+    static_assert(!declares_limit_range<Term, SumColumn> || takes,
                   "limit_range(f, sums, ctx, m0, m1, acc) does not take the pass's arguments");
     if (!term.has_limit()) return;
-    if constexpr (requires { term.limit_range(ctx.f, sums, ctx, m0, m1, acc); })
+    if constexpr (takes)
       term.limit_range(ctx.f, sums, ctx, m0, m1, acc);
     else
       for (std::size_t i = m0; i < m1; ++i) term.limit(ctx.f, ctx.f.real(i), i, sums[ctx.f.real(i)], ctx, acc);

@@ -359,8 +359,8 @@ struct AdaptiveSmoothing {
   [[gnu::always_inline]] bool first_steps_of(const BlockSums& sums, double* h, double* rho, double* omega,
                                              const double* m, BlockSteps& out) const {
     constexpr std::size_t c = kByNumber ? 1 : 0;  // the mass density's sums (by number: the second)
-    return first_steps_loop(*this, sums.y[0].data(), sums.dy_dh[0].data(), sums.y[c].data(),
-                                         sums.dy_dh[c].data(), m, h, rho, omega, out.done.data(), out.h_start.data());
+    return first_steps_loop(*this, sums.y[0].data(), sums.dy_dh[0].data(), sums.y[c].data(), sums.dy_dh[c].data(),
+                            m, h, rho, omega, out.done.data(), out.h_start.data());
   }
   // Every array restrict and the rule a copy of its own: GCC 12's -O2 cost
   // model vectorises no loop that needs a run-time alias check. Whether
