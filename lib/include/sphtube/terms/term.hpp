@@ -190,10 +190,21 @@ template <class Value>
   fold_lanes(i0, i1, most, [](double x, double y) { return x > y; }, value);
 }
 
+// Whether a term names an input() or a start() at all (a single function;
+// an overloaded or template one is not seen). A term that names one whose
+// signature the pass's call does not match would get a value-initialised
+// Input or Sum in silence: input_of and start_of make that a compile error.
+template <class Term>
+concept declares_input = requires { &Term::input; };
+template <class Term>
+concept declares_start = requires { &Term::start; };
+
 template <class Term>
 typename Term::Input input_of(const Term& term, const ParticleState& s, std::size_t i, const Fluid& f,
                               std::size_t k) noexcept {
-  if constexpr (requires { term.input(s, i, f, k); })
+  constexpr bool takes = requires { term.input(s, i, f, k); };
+  static_assert(!declares_input<Term> || takes, "input(s, i, f, k) does not take the pass's arguments");
+  if constexpr (takes)
     return term.input(s, i, f, k);
   else
     return {};
@@ -201,7 +212,9 @@ typename Term::Input input_of(const Term& term, const ParticleState& s, std::siz
 
 template <class Term>
 typename Term::Sum start_of(const Term& term, const Fluid& f, std::size_t k) noexcept {
-  if constexpr (requires { term.start(f, k); })
+  constexpr bool takes = requires { term.start(f, k); };
+  static_assert(!declares_start<Term> || takes, "start(f, k) does not take the pass's arguments");
+  if constexpr (takes)
     return term.start(f, k);
   else
     return {};
