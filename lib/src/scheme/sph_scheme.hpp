@@ -447,6 +447,9 @@ class SphScheme final : public Simulation {
   Rates sorted_rates_;
   mutable bool thermodynamics_due_ = true;
   Fluid fluid_{Kernel::kSupport};
+  // Where fluid_.m's real part holds s_.m (its first real index), or
+  // kNoParticle when it does not (build_fluid, permute).
+  std::size_t fluid_masses_at_ = kNoParticle;
   double time_;
   long step_;
   double predict_dt_ = 0.0;        // dt of the step whose forces are being computed

@@ -46,6 +46,7 @@ void SphScheme<Kernel, Smoothing>::permute(const std::vector<std::size_t>& order
   auto sort_field = [&](std::vector<double>& field) { field = sorted(field); };
   // m has one buffer (prepare()): last_good() takes the old order's from here.
   if (previous_.m.empty()) previous_.m = s_.m;
+  fluid_masses_at_ = kNoParticle;  // build_fluid copies the new order's
   for (auto* field : {&s_.x, &s_.v, &s_.m, &s_.h, &s_.rho, &s_.u, &s_.p, &s_.cs, &s_.omega, &s_.alpha})
     sort_field(*field);
   // The predictor's rates in the new order, leaving the previous buffer's
@@ -66,13 +67,20 @@ void SphScheme<Kernel, Smoothing>::build_fluid(double width) {
   Fluid& f = fluid_;
   build_ghost_layer(s_.x, left_, right_, scene_.xmin, scene_.xmax, width, f.layer);
   const std::size_t total = f.size();
+  if (f.m.capacity() < total) fluid_masses_at_ = kNoParticle;  // resize_extended keeps nothing when it grows
   for (auto* field : {&f.v, &f.m, &f.h, &f.inv_h, &f.rho, &f.u, &f.p, &f.cs, &f.omega}) resize_extended(*field, total);
   if (pass_->smoothed_pressure())
     resize_extended(f.p_grad_h, total);
   else
     f.p_grad_h.clear();
   const std::size_t first_real = f.layer.first_real, end_real = f.real(s_.size());
-  std::copy(s_.m.begin(), s_.m.end(), f.m.begin() + first_real);
+  // The real masses change only when a sort reorders them (permute), the
+  // left ghosts' count shifts them or the array grows, so most steps copy
+  // none.
+  if (first_real != fluid_masses_at_) {
+    std::copy(s_.m.begin(), s_.m.end(), f.m.begin() + first_real);
+    fluid_masses_at_ = first_real;
+  }
   for (std::size_t k = 0; k < first_real; ++k) f.m[k] = s_.m[f.layer.source(k)];
   for (std::size_t k = end_real; k < total; ++k) f.m[k] = s_.m[f.layer.source(k)];
 }
