@@ -155,3 +155,18 @@ TEST_CASE("an extended array that grows by a few ghosts at a time stays near its
     CHECK(a.capacity() <= (n + k) + (n + k) / 256 + 64);
   }
 }
+
+TEST_CASE("an extended array says whether it kept its values", "[neighbours]") {
+  // The scheme keeps the fluid's real masses between steps and writes them
+  // again only when this says they were dropped (issue 10).
+  std::vector<double> a;
+  CHECK_FALSE(resize_extended(a, 1000));
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = static_cast<double>(i);
+  const std::size_t capacity = a.capacity();
+  REQUIRE(capacity > 1000);
+  CHECK(resize_extended(a, 990));     // shrinking keeps the first 990
+  CHECK(resize_extended(a, capacity));  // so does growing inside the slack
+  CHECK(a[989] == 989.0);
+  CHECK_FALSE(resize_extended(a, capacity + 1));  // past it, nothing is kept
+  CHECK(a.size() == capacity + 1);
+}

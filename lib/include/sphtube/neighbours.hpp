@@ -59,14 +59,19 @@ void for_each_neighbour(std::span<const double> x, std::size_t k, double radius,
 // a few from step to step, and std::vector's own growth would then double
 // the capacity of every such array (it did: 160 B per particle for the
 // fluid's ten arrays, issue 10); a reallocation here leaves a slack of
-// 1/256 instead. The old values are not kept: every caller writes them all.
+// 1/256 instead. A reallocation does not keep the old values; the return
+// says whether the first min(old size, n) were kept, so that a caller that
+// keeps a part between steps (the fluid's real masses) knows when to
+// write it again without knowing how the array grows.
 template <class T>
-void resize_extended(std::vector<T>& a, std::size_t n) {
-  if (a.capacity() < n) {
+bool resize_extended(std::vector<T>& a, std::size_t n) {
+  const bool kept = a.capacity() >= n;
+  if (!kept) {
     a.clear();
     a.reserve(n + n / 256 + 64);
   }
   a.resize(n);
+  return kept;
 }
 
 // Ghost particles for walls (mirror images, velocity reversed) and periodic

@@ -67,8 +67,8 @@ void SphScheme<Kernel, Smoothing>::build_fluid(double width) {
   Fluid& f = fluid_;
   build_ghost_layer(s_.x, left_, right_, scene_.xmin, scene_.xmax, width, f.layer);
   const std::size_t total = f.size();
-  if (f.m.capacity() < total) fluid_masses_at_ = kNoParticle;  // resize_extended keeps nothing when it grows
-  for (auto* field : {&f.v, &f.m, &f.h, &f.inv_h, &f.rho, &f.u, &f.p, &f.cs, &f.omega}) resize_extended(*field, total);
+  if (!resize_extended(f.m, total)) fluid_masses_at_ = kNoParticle;
+  for (auto* field : {&f.v, &f.h, &f.inv_h, &f.rho, &f.u, &f.p, &f.cs, &f.omega}) resize_extended(*field, total);
   if (pass_->smoothed_pressure())
     resize_extended(f.p_grad_h, total);
   else
