@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Speed and accuracy figures for the closing notes and docs: prints, never
 # asserts (these machines are noisy; the median of REPEAT runs is reported).
-#   scripts/bench.sh [sod-ladder|worksheet|throughput|instructions|startup|io|threads|all]
+#   scripts/bench.sh [sod-ladder|worksheet|throughput|instructions|startup|io|threads|block-steps|all]
 #   env: NS="450 900 ..." (sod-ladder), REPEAT=3, THREADS=1 (run --threads), SPHTUBE=binary,
 #        INSTR_N=1800 (instructions), IO_N=1000000 (io), THREADS_N=7200 (threads)
-# instructions needs valgrind; startup, io and threads GNU time (/usr/bin/time).
+# instructions needs valgrind; startup, io and threads GNU time (/usr/bin/time);
+# block-steps /usr/bin/python3 with numpy (scripts/install-deps.sh installs it).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 sphtube=${SPHTUBE:-$top/build/bin/sphtube}
@@ -155,6 +156,23 @@ threads() {
   echo "2 fixed,$w2f,$(awk -v a="$w1" -v b="$w2f" 'BEGIN {printf "%.2f", a / b}')"
 }
 
+# What individual (block) time steps could gain, before they exist: each
+# scene at its defaults, 200 snapshots, through scripts/block-steps.py
+# (the model, its check against the run's steps, and why it is an upper
+# bound are in that script).
+block_steps() {
+  echo "# block time steps' particle updates against the global step's, an upper bound of the cpu gain"
+  local scene t_end first=1
+  for scene in sod blast-wave leblanc noh; do
+    "$sphtube" -q init --scene "$scene" > "$tmp/init.csv"
+    t_end=$(meta scene.t_end "$tmp/init.csv")
+    "$sphtube" -q run "$tmp/init.csv" --every "$(awk -v t="$t_end" 'BEGIN {printf "%.17g", t / 200}')" --tidy \
+      --no-timing -o "$tmp/$scene.csv"
+    (cd "$tmp" && "$top/scripts/block-steps.py" "$scene.csv") | tail -n "+$((first ? 1 : 2))"
+    first=0
+  done
+}
+
 case "${1:-all}" in
   sod-ladder) sod_ladder ;;
   worksheet) worksheet ;;
@@ -163,6 +181,7 @@ case "${1:-all}" in
   startup) startup ;;
   io) io ;;
   threads) threads ;;
-  all) sod_ladder; echo; worksheet; echo; throughput; echo; instructions; echo; startup; echo; io; echo; threads ;;
-  *) echo "usage: $0 [sod-ladder|worksheet|throughput|instructions|startup|io|threads|all]" >&2; exit 2 ;;
+  block-steps) block_steps ;;
+  all) sod_ladder; echo; worksheet; echo; throughput; echo; instructions; echo; startup; echo; io; echo; threads; echo; block_steps ;;
+  *) echo "usage: $0 [sod-ladder|worksheet|throughput|instructions|startup|io|threads|block-steps|all]" >&2; exit 2 ;;
 esac
