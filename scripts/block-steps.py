@@ -17,10 +17,11 @@ Phys. 136, 298, sect. 4; the force condition of Monaghan 1992, ARA&A 30,
 puts each particle on a power-of-two level and limits the levels as
 Saitoh & Makino's limiter does (2009, ApJ 697, L99): no particle's step
 more than A times (default 4) a neighbour's, here on one snapshot's
-levels, where the limiter proper also wakes a particle mid-step. It prints the run's step count beside the
-global steps this model predicts (a check on the model) and the particle
-updates (one force and density evaluation each) of global and block steps,
-per unit time, summed over the snapshots, in two quantisations:
+levels, where the limiter proper also wakes a particle mid-step. It
+prints the run's step count beside the global steps this model predicts
+(a check on the model) and the particle updates (one force and density
+evaluation each) of global and block steps over each snapshot interval,
+summed over the snapshots, in two quantisations:
 
   - down from the snapshot interval: dt_i' = DT / 2^k, the largest not
     above dt_i (the usual fixed hierarchy);
@@ -29,16 +30,19 @@ per unit time, summed over the snapshots, in two quantisations:
 
 The ratio global / block is an upper bound of the cpu gain: the drift of
 every particle, the ghosts and the passes' fixed costs are paid at each
-smallest step whatever the levels. Ghosts at walls are left out of v_sig.
-Only time.courant_speed = signal is modelled.
+smallest step whatever the levels. Ghosts at walls are left out of v_sig;
+frozen and periodic ends are not modelled, and the script refuses them.
+Only time.courant_speed = signal is modelled, and A a power of two (the
+levels' ratio). The model's global steps can be checked against a run
+without outputs: an output every DT adds steps that land on it.
 """
 import math
 import sys
 
 import numpy as np
 
+# kernel.hpp's kSupport of each sph.kernel
 SUPPORT = {"m4": 2.0, "m5": 2.5, "m6": 3.0, "wendland-c2": 2.0, "wendland-c4": 2.0, "wendland-c6": 2.0}
-MAX_OFFSET = 64  # farther pairs than this many particles apart are not looked for
 
 
 def read_table(path):
@@ -57,8 +61,9 @@ def read_table(path):
 
 
 def pairs(x, h, support):
-    """(offset d, mask of the neighbours k, k + d) for d = 1, 2, ..."""
-    for d in range(1, MAX_OFFSET + 1):
+    """(offset d, mask of the neighbours k, k + d) for d = 1, 2, ... up to the
+    first offset with none: x sorted, so none lies farther."""
+    for d in range(1, len(x)):
         r = x[d:] - x[:-d]
         near = (r < support * h[:-d]) | (r < support * h[d:])
         if not near.any():
@@ -81,7 +86,7 @@ def own_steps(x, v, h, cs, dv_dt, courant, force, beta, support):
 
 def limited(level, x, h, support, a):
     """Saitoh & Makino's limiter on levels (a level one up halves the step)."""
-    shift = math.log2(a)
+    shift = round(math.log2(a))
     while True:
         need = level.copy()
         for d, near in pairs(x, h, support):
@@ -97,10 +102,15 @@ def main():
         sys.exit("usage: block-steps.py TIDY.csv [A]")
     path = sys.argv[1]
     a = float(sys.argv[2]) if len(sys.argv) == 3 else 4.0
+    if not (a >= 1.0 and math.log2(a) == round(math.log2(a))):
+        sys.exit(f"block-steps.py: A = {sys.argv[2]}: the limiter's factor must be a power of two, 1 or more")
     meta, col = read_table(path)
     for key in ("time", "step", "x", "v", "h", "cs", "dv_dt"):
         if key not in col:
             sys.exit(f"{path}: no column '{key}': write it with sphtube run --every DT --tidy")
+    for end in ("domain.left", "domain.right"):
+        if meta.get(end) in ("frozen", "periodic"):
+            sys.exit(f"{path}: {end} = {meta[end]}: only wall and open ends are modelled")
     if meta.get("time.courant_speed", "signal") != "signal":
         sys.exit(f"{path}: time.courant_speed = {meta['time.courant_speed']}: only 'signal' is modelled")
     courant, force = float(meta["time.courant"]), float(meta["time.force"])

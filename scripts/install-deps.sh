@@ -11,6 +11,7 @@ packages=(
   binutils       # readelf and nm: the tests check what the binary and plugins link and export
   gnuplot-nox  # plot-data tests render figures with it
   python3-xarray python3-netcdf4 python3-pandas python3-matplotlib  # tests/python, docs/PYTHON.md
+  python3-numpy  # scripts/block-steps.py (bench.sh block-steps)
   # tests/man: man --warnings renders every page, lexgrog reads its NAME
   man-db groff-base
   parallel  # GNU parallel: the sweep tests run a plan with it (tests/cli/test_sweep.cpp)
