@@ -71,9 +71,9 @@ def pairs(x, h, support):
         yield d, near
 
 
-def own_steps(x, v, h, cs, dv_dt, courant, force, beta, support):
+def own_steps(near_pairs, v, h, cs, dv_dt, courant, force, beta):
     v_sig = cs.copy()
-    for d, near in pairs(x, h, support):
+    for d, near in near_pairs:
         w = v[d:] - v[:-d]  # v_ij . x_ij / r, i the left particle: x_ij < 0
         pair = np.where(near, cs[:-d] + cs[d:] - beta * np.minimum(w, 0.0), 0.0)
         v_sig[:-d] = np.maximum(v_sig[:-d], pair)
@@ -84,12 +84,12 @@ def own_steps(x, v, h, cs, dv_dt, courant, force, beta, support):
     return dt
 
 
-def limited(level, x, h, support, a):
+def limited(level, near_pairs, a):
     """Saitoh & Makino's limiter on levels (a level one up halves the step)."""
     shift = round(math.log2(a))
     while True:
         need = level.copy()
-        for d, near in pairs(x, h, support):
+        for d, near in near_pairs:
             need[:-d] = np.maximum(need[:-d], np.where(near, level[d:] - shift, -np.inf))
             need[d:] = np.maximum(need[d:], np.where(near, level[:-d] - shift, -np.inf))
         if np.array_equal(need, level):
@@ -126,12 +126,13 @@ def main():
         sel = col["time"] == t
         order = np.argsort(col["x"][sel])
         x, v, h, cs, dv_dt = (col[k][sel][order] for k in ("x", "v", "h", "cs", "dv_dt"))
-        dt = own_steps(x, v, h, cs, dv_dt, courant, force, beta, support)
+        near_pairs = list(pairs(x, h, support))  # one search for the steps and both limiters' sweeps
+        dt = own_steps(near_pairs, v, h, cs, dv_dt, courant, force, beta)
         dt_min = dt.min()
         global_updates += len(x) * interval / dt_min
-        down = limited(np.ceil(np.log2(interval / dt)).clip(0.0), x, h, support, a)
+        down = limited(np.ceil(np.log2(interval / dt)).clip(0.0), near_pairs, a)
         down_updates += np.sum(2.0**down)
-        up = limited(-np.floor(np.log2(dt / dt_min)), x, h, support, a)
+        up = limited(-np.floor(np.log2(dt / dt_min)), near_pairs, a)
         up_updates += np.sum(interval / (dt_min * 2.0**-up))
         if s > 0:
             predicted += (t - times[s - 1]) / dt_min
